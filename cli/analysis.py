@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import random
+import re
 import time
 from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Callable
@@ -74,6 +75,9 @@ class Analysis:
     step_counter: int = 0
     algorithm_used: str = ""
     stage_seconds: dict = field(default_factory=dict)
+    # What a run stopped by the time limit did not reach, so that the report never
+    # shows "do not meet" or a complete singular locus where nothing was computed.
+    not_computed: list[str] = field(default_factory=list)
 
     @property
     def names(self) -> list[str]:
@@ -106,8 +110,9 @@ class Analysis:
         if version and version.isdigit():
             self.options.singular.version = version_text(int(version))
         for key, value in values.items():
-            if key.startswith("time.") and value.isdigit():  # Singular's rtimer, in ms
-                name = key[5:]
+            # Singular's rtimer, in ms; p1.time.* and so on: one point of several
+            name = re.sub(r"^(p\d+\.)?time\.", "", key)
+            if name != key and value.isdigit():
                 self.stage_seconds[name] = self.stage_seconds.get(name, 0) + int(value) / 1000
 
     def parse(self, text: str, extra: tuple[str, ...] = ()) -> list[Poly]:
@@ -149,12 +154,23 @@ def decompose(a: Analysis) -> Analysis:
                 _read_decomposition(a, e.values)
             except (KeyError, SingularFailed):
                 a.modes, a.mode_ideals, a.mode_singular_ideals = [], [], []
-            # No stage will split them into points: keep them as parts of dimension 0.
-            for orbit in a.orbits:
-                a.singular_set.append(SingularSetPart(a.show(orbit.prime), 0, orbit.sources,
-                                                      orbit.prime))
-            a.orbits = []
+                a.not_computed[:] = ["the motion modes"]
+            _keep_orbits_as_parts(a)
+        else:
+            a.not_computed.append("the motion modes")
         raise
+
+
+def _keep_orbits_as_parts(a: Analysis) -> None:
+    """No stage will split the zero-dimensional primes into points now: keep them as
+    parts of the singular set, of dimension 0."""
+    for orbit in a.orbits:
+        a.singular_set.append(SingularSetPart(a.show(orbit.prime), 0, orbit.sources,
+                                              orbit.prime))
+    if a.orbits:
+        a.not_computed.append("the coordinates of the points of the dimension-0 parts "
+                              "and the local analysis there")
+    a.orbits = []
 
 
 def _decompose(a: Analysis) -> Analysis:
@@ -203,6 +219,8 @@ def _read_decomposition(a: Analysis, v: dict) -> None:
     new_id = {k: i + 1 for i, (k, *_rest) in enumerate(raw)}
     a.radical = a.parse(v.get("ideal.radical_gens", "0"))
     radical = v.get("ideal.radical") == "1" if "ideal.radical" in v else None
+    if radical is None:
+        a.not_computed.append("whether the constraint ideal is radical")
     a.ideal.update(radical=radical, prime=None if radical is None else radical and count == 1,
                    generators=a.show(a.radical))
     parts: dict[tuple, tuple[list[Poly], int, list[str]]] = {}
@@ -216,6 +234,9 @@ def _read_decomposition(a: Analysis, v: dict) -> None:
     for k, gens, dimension, smooth in raw:
         i = new_id[k]
         locus, singular_ideals = [], []
+        found = "" if smooth is None else _missing_from(v, f"mode.{k}.sing", smooth)
+        if found is not None:
+            a.not_computed.append(f"the singular locus of V{i}" + found)
         for m in range(1, _int(v, f"mode.{k}.sing.count", 0) + 1):
             if f"mode.{k}.sing.{m}.dim" not in v:
                 break  # the run stopped here (time limit)
@@ -231,6 +252,9 @@ def _read_decomposition(a: Analysis, v: dict) -> None:
     for k in range(1, count + 1):
         for j in range(k + 1, count + 1):
             lo, hi = sorted((new_id[k], new_id[j]))
+            found = _missing_from(v, f"meet.{k}.{j}", False)
+            if found is not None:
+                a.not_computed.append(f"where V{lo} and V{hi} meet" + found)
             for m in range(1, _int(v, f"meet.{k}.{j}.count", 0) + 1):
                 key = f"meet.{k}.{j}.{m}"
                 if f"{key}.dim" not in v:
@@ -244,6 +268,18 @@ def _read_decomposition(a: Analysis, v: dict) -> None:
             a.orbits.append(Orbit(gens, sources))
         else:
             a.singular_set.append(SingularSetPart(a.show(gens), dimension, sources, gens))
+
+
+def _missing_from(v: dict, prefix: str, none_expected: bool) -> str | None:
+    """None if the list of primes under prefix was printed whole (or is known empty:
+    none_expected); else what part of it the run printed before it stopped."""
+    if none_expected:
+        return None
+    if f"{prefix}.count" not in v:
+        return ""
+    count = int(v[f"{prefix}.count"])
+    done = next((m - 1 for m in range(1, count + 1) if f"{prefix}.{m}.dim" not in v), count)
+    return None if done == count else f" ({done} of its {count} components printed)"
 
 
 def linear_split(equations: list[Poly], names: list[str]) -> dict | None:
@@ -305,9 +341,16 @@ def find_points(a: Analysis) -> Analysis:
     sections = [{"prime": _ideal_text(a, part.ideal),
                  "tries": [_random_planes(a, rng, part.dimension) for _ in range(4)]}
                 for part in a.singular_set]
-    v = a.run("points.sing.j2", "points",
-              primes=[_ideal_text(a, o.prime) for o in a.orbits], sections=sections,
-              mode_sections=[], candidates=_ideal_text(a, _candidates(n)))
+    try:
+        v = a.run("points.sing.j2", "points",
+                  primes=[_ideal_text(a, o.prime) for o in a.orbits], sections=sections,
+                  mode_sections=[], candidates=_ideal_text(a, _candidates(n)))
+    except SingularTimeout:
+        if a.singular_set:
+            a.not_computed.append("generic points of the positive-dimensional parts of the "
+                                  "singular set and the local analysis there")
+        _keep_orbits_as_parts(a)
+        raise
     for k, part in enumerate(a.singular_set, start=1):
         orbit = Orbit(a.parse(v[f"section.{k}.gens"]),
                       [f"a generic point of singular-set part {k} ({'; '.join(part.sources)})"])
@@ -405,58 +448,87 @@ def analyse_points(a: Analysis) -> Analysis:
     count = len(a.modes)
     pairs = [(i, j) for i in range(1, count + 1) for j in range(i + 1, count + 1)]
     rng = random.Random(20161)
-    jobs = []
-    for index, orbit in enumerate(a.orbits, start=1):
+    contexts = []
+    for orbit in a.orbits:
         reductions = {}
         for i, j in pairs:
             d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
             reductions[(i, j)] = [[[rng.randint(-9, 9) or 1 for _ in range(n)]
                                    for _ in range(d)] for _ in range(3)]
         degree = len(orbit.minpoly) - 1
-        step = a.next_step(f"point{index}")
         route = a.options.multiplicity
         # Over a number field the exact delta-adic basis can take minutes (Q(sqrt 3),
         # the slider-crank): auto defers it, to run it modulo two primes, then exactly;
         # --multiplicity modular does that everywhere.
-        jobs.append((orbit, step, _local_script(
-            a, orbit, step, pairs, reductions, force=route in ("delta-adic", "modular"),
-            modular=[], defer=route == "modular" or (route == "auto" and degree > 1))))
+        contexts.append(_point_context(
+            a, orbit, reductions, force=route in ("delta-adic", "modular"),
+            defer=route == "modular" or (route == "auto" and degree > 1)))
+    # Orbits are independent: one Singular process per core, each taking its share of
+    # the orbits in turn (a process start and library load cost about 40 ms each).
+    workers = max(1, min(len(contexts), len(os.sched_getaffinity(0))))
+    batches = [list(range(b, len(contexts), workers)) for b in range(workers)]
+    jobs = []
+    for batch in batches:
+        step = a.next_step("point" + "+".join(str(k + 1) for k in batch))
+        jobs.append((batch, step, _local_script(a, step, pairs,
+                                                [contexts[k] for k in batch])))
 
     def run(job):
-        orbit, step, script = job
+        _, step, script = job
         return run_singular(a.options.singular, script, step=step,
                             timeout=a.options.timeout, keep_dir=a.options.keep_dir)
 
-    # Orbits are independent: one Singular process per core.
-    workers = max(1, min(len(jobs), len(os.sched_getaffinity(0))))
     with ThreadPoolExecutor(max_workers=workers) as pool:
         futures = [pool.submit(run, job) for job in jobs]
         failure = None
-        for (orbit, _, _), future in zip(jobs, futures):
+        for (batch, _, _), future in zip(jobs, futures):
             try:
-                result = future.result()
-            except MmodeError as e:  # keep the points that finished
+                values = a.record(future.result())
+            except SingularTimeout as e:  # keep the points that finished
                 failure = failure or e
-                continue
-            _read_local(a, orbit, a.record(result), pairs)
+                a.timings[e.step] = e.seconds
+                a.note_values(e.values)
+                values = e.values
+            except MmodeError as e:
+                failure = failure or e
+                values = {}
+            for place, k in enumerate(batch, start=1):
+                orbit, v = a.orbits[k], _point_values(values, place)
+                if v.get("point.done") == "1":
+                    _read_local(a, orbit, v, pairs)
+                else:
+                    a.not_computed.append("the local analysis (modes, tangent cone, "
+                                          "multiplicities) at "
+                                          + ", ".join(p.id for p in orbit.points))
     if failure:
         raise failure
-    for orbit, _, _ in jobs:
+    for orbit in a.orbits:
         _deferred_delta_adic(a, orbit)
     return a
 
 
-def _local_script(a: Analysis, orbit: Orbit, step: str, pairs, reductions, *, force: bool,
-                  modular: list, defer: bool = False) -> str:
+def _point_context(a: Analysis, orbit: Orbit, reductions, *, force: bool,
+                   modular: list = (), defer: bool = False, pairs_only: bool = False) -> dict:
+    """What local.sing.j2 needs of one point (see render.py)."""
     degree = len(orbit.minpoly) - 1
-    minpoly = to_singular(_poly_in_a(orbit.minpoly), ["a"]) if degree > 1 else None
+    return {"minpoly": to_singular(_poly_in_a(orbit.minpoly), ["a"]) if degree > 1 else None,
+            "coordinates": [to_singular(_poly_in_a(g), ["a"]) for g in orbit.coordinates],
+            "reductions": reductions, "force_delta_adic": force, "modular": list(modular),
+            "defer_delta_adic": defer, "pairs_only": pairs_only}
+
+
+def _local_script(a: Analysis, step: str, pairs, points: list[dict]) -> str:
     return a.script(
-        "local.sing.j2", step, minpoly=minpoly,
-        coordinates=[to_singular(_poly_in_a(g), ["a"]) for g in orbit.coordinates],
-        radical=_ideal_text(a, a.radical),
+        "local.sing.j2", step, radical=_ideal_text(a, a.radical),
         modes=[_ideal_text(a, m) for m in a.mode_ideals],
-        mode_dims=[m.dimension for m in a.modes], pairs=pairs, reductions=reductions,
-        force_delta_adic=force, modular=modular, defer_delta_adic=defer)
+        mode_dims=[m.dimension for m in a.modes], pairs=pairs, points=points)
+
+
+def _point_values(values: dict, place: int) -> dict:
+    """The results of the place-th point of a local.sing.j2 run (printed as p<place>.*)."""
+    prefix = f"p{place}."
+    return {key[len(prefix):]: value for key, value in values.items()
+            if key.startswith(prefix)}
 
 
 def _modular_data(a: Analysis, orbit: Orbit) -> list[dict]:
@@ -485,10 +557,13 @@ def _deferred_delta_adic(a: Analysis, orbit: Orbit) -> None:
 
     def delta_adic_run(label: str, modular: list, timeout: float) -> dict:
         step = a.next_step(f"{label}{index}")
-        script = _local_script(a, orbit, step, pairs, {pair: [] for pair in pairs},
-                               force=True, modular=modular)
-        return a.record(run_singular(a.options.singular, script, step=step,
-                                     timeout=timeout, keep_dir=a.options.keep_dir))
+        # The point's tangent cone is known already: only the pairs are computed.
+        point = _point_context(a, orbit, {pair: [] for pair in pairs}, force=True,
+                               modular=modular, pairs_only=True)
+        script = _local_script(a, step, pairs, [point])
+        return _point_values(a.record(run_singular(a.options.singular, script, step=step,
+                                                   timeout=timeout,
+                                                   keep_dir=a.options.keep_dir)), 1)
 
     try:
         v = delta_adic_run("modular", _modular_data(a, orbit), a.options.timeout)
@@ -851,4 +926,4 @@ def build_report(a: Analysis) -> Report:
         methods={"decomposition": a.algorithm_used or a.options.algorithm,
                  "singular_locus": "Jacobian criterion per mode, after elimpart",
                  "points": "primitive element and shape lemma over Q"},
-        message=a.message)
+        message=a.message, not_computed=a.not_computed)

@@ -196,6 +196,9 @@ class _TextFormatter(Formatter):
                      f"{len(runs)} runs, {sum(runs.values()):.2f} s in Singular"]
         if report.status != "ok":
             lines.append(f"INCOMPLETE: {report.message}")
+        if report.not_computed:
+            lines.append("Not computed (what is not shown here is unknown, not absent): "
+                         + "; ".join(report.not_computed))
         return lines
 
 

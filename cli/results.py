@@ -108,6 +108,8 @@ class Report:
     timings: dict
     methods: dict
     message: str | None = None
+    # Steps a time limit cut off: their absence from the report means "not computed".
+    not_computed: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict:
         data = {"schema_version": SCHEMA_VERSION, "mmode_version": _version()}

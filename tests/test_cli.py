@@ -1,6 +1,7 @@
 """The command line end to end, on the real Singular."""
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -55,13 +56,16 @@ def test_kept_scripts_rerun_by_hand_give_the_same_numbers(tmp_path):
     scripts = sorted(keep.glob("*.sing"))
     assert [s.name for s in scripts][:3] == ["01-decompose-minAssChar.sing",
                                              "01-decompose-minAssGTZ.sing", "02-points.sing"]
+    # The 4-bar's three points: one process per core, not one per point.
+    point_runs = [s.name for s in scripts if re.match(r"\d+-point\d", s.name)]
+    assert len(point_runs) == min(3, len(os.sched_getaffinity(0)))
     finished = [s for s in scripts if "@@MMODE_OK@@" in (keep / (s.stem + ".out")).read_text()]
     assert len(finished) >= len(scripts) - 1  # the portfolio's loser was stopped
     for script in finished:
         again = subprocess.run(["Singular", "--no-shell", "--no-rc", script.name],
                                capture_output=True, text=True, cwd=keep, timeout=120)
-        results = lambda text: [l for l in text.splitlines()
-                                if l.startswith("@@R ") and not l.startswith("@@R time.")]
+        results = lambda text: [l for l in text.splitlines() if l.startswith("@@R ")
+                                and not re.match(r"@@R (p\d+\.)?time\.", l)]
         assert results(again.stdout) == results((keep / (script.stem + ".out")).read_text())
 
 

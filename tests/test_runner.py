@@ -3,6 +3,7 @@
 The fakes only stand in for failures: crashes, garbage, hangs, error lines.
 """
 
+import json
 import stat
 import time
 
@@ -112,3 +113,36 @@ def test_real_singular_runs_in_restricted_mode(tmp_path):
         run_singular(find_singular(), script, step="s", timeout=30, keep_dir=tmp_path)
     assert "restricted mode" in e.value.reason
     assert not (tmp_path / "pwned").exists()
+
+
+PARTIAL_DECOMPOSITION = """echo '@@MMODE_BEGIN@@'
+echo '@@R ideal.dim 1'
+echo '@@R modes.count 2'
+echo '@@R ideal.radical 1'
+echo '@@R ideal.radical_gens v1^2*v2-v2^2'
+echo '@@R mode.1.gens v2'
+echo '@@R mode.1.dim 1'
+echo '@@R mode.2.gens v1^2-v2'
+echo '@@R mode.2.dim 1'
+sleep 300"""
+
+
+def test_a_decomposition_cut_off_says_what_it_did_not_reach(fake, capsys):
+    """A run stopped after printing the modes: the pair it never reached must not
+    read as "the modes do not meet", nor the modes as smooth."""
+    status = run_analyze(SPEC, singular_path=fake(PARTIAL_DECOMPOSITION).path, timeout=1,
+                         decomposition="minAssChar", output_format="json")
+    report = json.loads(capsys.readouterr().out)
+    assert status == EXIT_TIMEOUT
+    assert len(report["modes"]) == 2
+    assert [m["smooth"] for m in report["modes"]] == [None, None]
+    assert report["not_computed"] == ["the singular locus of V1", "the singular locus of V2",
+                                      "where V1 and V2 meet"]
+
+
+def test_the_text_report_lists_what_was_not_computed(fake, capsys):
+    run_analyze(SPEC, singular_path=fake(PARTIAL_DECOMPOSITION).path, timeout=1,
+                decomposition="minAssChar")
+    out = capsys.readouterr().out
+    assert ("Not computed (what is not shown here is unknown, not absent): the singular "
+            "locus of V1; the singular locus of V2; where V1 and V2 meet\n") in out
