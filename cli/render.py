@@ -16,12 +16,14 @@ names, integers).  The context each script template expects:
 ``realpoints.sing.j2``
     names, modes: list[{prime, singular: list[list[str]], centre: list[str]}],
     candidates
-``local.sing.j2``
-    names, minpoly: str | None (in the parameter ``a``), coordinates: list[str],
-    modes: list[list[str]], mode_dims: list[int], radical: list[str],
-    pairs: list[tuple[int, int]], reductions: dict[(i, j), list[list[list[int]]]],
-    force_delta_adic: bool, defer_delta_adic: bool (leave it to a later run), modular: list[{prime: int, coordinates: list[str]}] (the
-    delta-adic route modulo these primes instead of over the point's field)
+``local.sing.j2`` (results of the k-th point printed as ``p<k>.*``)
+    names, modes: list[list[str]], mode_dims: list[int], radical: list[str],
+    pairs: list[tuple[int, int]], points: list of, for each point:
+    {minpoly: str | None (in the parameter ``a``), coordinates: list[str],
+    reductions: dict[(i, j), list[list[list[int]]]], force_delta_adic: bool,
+    defer_delta_adic: bool (leave it to a later run), modular: list[{prime: int,
+    coordinates: list[str]}] (the delta-adic route modulo these primes instead of over
+    the point's field), pairs_only: bool (skip the point's own tangent cone)}
 Every template also gets step: str and mmode_version: str (``_base.sing.j2``).
 """
 
