@@ -6,6 +6,7 @@ Errors become one line on stderr and an exit status here, and only here
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -80,14 +81,20 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
                 multiplicity="auto", progress=False) -> int:
     """What `mmode analyze` does; returns the exit status."""
     out = out or sys.stdout
+    warm = None
     try:
+        from .singular import WarmStarts, find_singular
+        singular = find_singular(singular_path)
+        # Singular starts loading its libraries now, while the rest of mmode is imported.
+        warm = singular.warm = WarmStarts(singular, len(os.sched_getaffinity(0)))
+        warm.fill()
+
         from .analysis import Options, analyze as run
         from .report import OutputFormat
-        from .singular import find_singular
         from .spec import load_spec
 
         mechanism = load_spec(spec)
-        options = Options(singular=find_singular(singular_path), algorithm=decomposition,
+        options = Options(singular=singular, algorithm=decomposition,
                           timeout=timeout, keep_dir=keep_scripts, multiplicity=multiplicity,
                           progress=_progress_line if progress else None)
         report = run(mechanism, options)
@@ -111,9 +118,12 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
         click.echo(f"mmode: internal error: {type(e).__name__}: {e}\n"
                    "Please report this with the spec and the output of "
                    "'mmode analyze --keep-scripts DIR'.", err=True)
-        if "MMODE_DEBUG" in __import__("os").environ:
+        if "MMODE_DEBUG" in os.environ:
             traceback.print_exc()
         return EXIT_INTERNAL
+    finally:
+        if warm is not None:
+            warm.close()
 
 
 @cli.command()

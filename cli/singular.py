@@ -26,6 +26,12 @@ BEGIN = "@@MMODE_BEGIN@@"
 OK = "@@MMODE_OK@@"
 RESULT = "@@R "
 
+# The first lines of every generated script (templates/_base.sing.j2): a pre-started
+# Singular is fed these at once and loads the libraries while mmode still prepares the
+# script; the rest of the script follows on stdin.
+PRELUDE = ('option(noredefine); option(noloadLib); option(redSB); option(redTail);\n'
+           'LIB "primdec.lib"; LIB "sing.lib";\n')
+
 _ERROR_LINE = re.compile(r"^\s*\? (.*)$", re.M)
 _FAILED_AT = re.compile(r"error occurred in or before (\S+) line (\d+): `(.*)`")
 _BENIGN_WARNINGS = ("// ** running in restricted mode",)
@@ -33,10 +39,80 @@ _BENIGN_WARNINGS = ("// ** running in restricted mode",)
 
 @dataclass
 class Singular:
-    """A Singular binary that has been found; ``version`` is filled by the first run."""
+    """A Singular binary that has been found; ``version`` is filled by the first run.
+    ``warm``: processes started ahead of need (see :class:`WarmStarts`), or None."""
 
     path: str
     version: str = ""
+    warm: WarmStarts | None = field(default=None, repr=False, compare=False)
+
+
+def _argv(singular: Singular, seed: int, script_name: str | None) -> list[str]:
+    argv = [singular.path, "--no-shell", "--no-rc", "-t", "--cntrlc=q", f"--random={seed}",
+            "--cpus=1", "--ticks-per-sec=1000"]
+    return argv + [script_name] if script_name else argv
+
+
+class WarmStarts:
+    """Singular processes started before their scripts exist, each already reading
+    :data:`PRELUDE` (loading the libraries: about 40 ms a start) while mmode imports,
+    parses and renders.  The script then goes to the process's stdin.  An idle process
+    holds only a pipe: when mmode exits, however it exits, it reads end-of-file and
+    quits; :meth:`close` kills the idle ones at once."""
+
+    def __init__(self, singular: Singular, size: int):
+        self.singular, self.size = singular, size
+        self.idle: list[subprocess.Popen] = []
+        self.lock = threading.Lock()
+        self.closed = False
+        self.home = tempfile.TemporaryDirectory(prefix="mmode-warm-")
+
+    def fill(self) -> None:
+        with self.lock:
+            while not self.closed and len(self.idle) < self.size:
+                proc = self._spawn()
+                if proc is None:
+                    return
+                self.idle.append(proc)
+
+    def _spawn(self) -> subprocess.Popen | None:
+        try:
+            proc = subprocess.Popen(
+                _argv(self.singular, 1, None), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE, cwd=self.home.name, env=_environment(self.home.name),
+                text=True, start_new_session=True)
+            proc.stdin.write(PRELUDE)
+            proc.stdin.flush()
+            return proc
+        except (OSError, ValueError):
+            return None  # the cold start reports what is wrong
+
+    def take(self) -> subprocess.Popen | None:
+        """A live pre-started process, replaced by a new one; None if there is none."""
+        with self.lock:
+            while self.idle:
+                proc = self.idle.pop(0)
+                if proc.poll() is None:
+                    break
+                proc.communicate()
+            else:
+                return None
+        self.fill()
+        return proc
+
+    def close(self) -> None:
+        with self.lock:
+            self.closed = True
+            idle, self.idle = self.idle, []
+        for proc in idle:
+            _kill_group(proc)
+            proc.communicate()
+        self.home.cleanup()
+
+
+def _environment(home: str) -> dict[str, str]:
+    # A minimal environment: SINGULARPATH and friends could swap libraries.
+    return {"PATH": os.defpath, "HOME": home, "LANG": "C.UTF-8"}
 
 
 def find_singular(explicit: str | None = None) -> Singular:
@@ -109,19 +185,23 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
         folder.mkdir(parents=True, exist_ok=True)
         script_path = folder / f"{step}.sing"
         script_path.write_text(script)
-        argv = [singular.path, "--no-shell", "--no-rc", "-t", "--cntrlc=q",
-                f"--random={seed}", "--cpus=1", "--ticks-per-sec=1000", script_path.name]
-        # A minimal environment: SINGULARPATH and friends could swap libraries.
-        env = {"PATH": os.defpath, "HOME": workdir, "LANG": "C.UTF-8"}
+        # The command that re-runs the kept script by hand, and that a cold start runs.
+        argv = _argv(singular, seed, script_path.name)
+        proc = None
+        if singular.warm is not None and seed == 1 and script.startswith(PRELUDE):
+            proc = singular.warm.take()
+        rest = script[len(PRELUDE):] if proc is not None else None
         start = time.monotonic()
+        if proc is None:
+            try:
+                proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                        stderr=subprocess.PIPE, cwd=folder,
+                                        env=_environment(workdir), text=True,
+                                        start_new_session=True)
+            except OSError as e:
+                raise SingularNotFound(f"cannot start {singular.path}: {e.strerror}") from None
         try:
-            proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                                    stderr=subprocess.PIPE, cwd=folder, env=env, text=True,
-                                    start_new_session=True)
-        except OSError as e:
-            raise SingularNotFound(f"cannot start {singular.path}: {e.strerror}") from None
-        try:
-            stdout, stderr = _communicate(proc, start + timeout, cancel)
+            stdout, stderr = _communicate(proc, start + timeout, cancel, rest)
         except subprocess.TimeoutExpired:
             _kill_group(proc)
             stdout, stderr = proc.communicate()
@@ -137,20 +217,25 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
             raise
         seconds = time.monotonic() - start
         _keep_output(folder, step, stdout, stderr, keep_dir)
-    return _parse_output(step, argv, proc.returncode, stdout, stderr, seconds)
+    return _parse_output(step, argv, proc.returncode, stdout, stderr, seconds,
+                         script if rest is not None else None)
 
 
-def _communicate(proc: subprocess.Popen, deadline: float, cancel: threading.Event | None):
-    """communicate() until the deadline, looking at ``cancel`` every 20 ms."""
+def _communicate(proc: subprocess.Popen, deadline: float, cancel: threading.Event | None,
+                 script: str | None = None):
+    """communicate() (feeding ``script`` to a pre-started process's stdin) until the
+    deadline, looking at ``cancel`` every 20 ms.  Retrying communicate(), the
+    input (given to the first call only) goes on where it stopped."""
     if cancel is None:
-        return proc.communicate(timeout=max(0.0, deadline - time.monotonic()))
+        return proc.communicate(script, timeout=max(0.0, deadline - time.monotonic()))
     while True:
         left = deadline - time.monotonic()
         if cancel.is_set() or left <= 0:
             raise subprocess.TimeoutExpired(proc.args, 0)
         try:
-            return proc.communicate(timeout=min(0.02, left))
+            return proc.communicate(script, timeout=min(0.02, left))
         except subprocess.TimeoutExpired:
+            script = None
             continue
 
 
@@ -194,6 +279,14 @@ def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
     raise (timeouts or errors)[0]
 
 
+def _line_of(script: str, text: str, near: int) -> int:
+    """The line of the script holding ``text`` nearest to line ``near`` (Singular counts
+    the lines it reads from STDIN its own way)."""
+    lines = [k for k, line in enumerate(script.splitlines(), start=1)
+             if line.rstrip() == text.rstrip()]
+    return min(lines, key=lambda k: abs(k - near)) if lines else near
+
+
 def _kill_group(proc: subprocess.Popen) -> None:
     """SIGTERM to the process group, then SIGKILL: forked helpers die too."""
     for sig, grace in ((signal.SIGTERM, 1.0), (signal.SIGKILL, None)):
@@ -234,10 +327,16 @@ def _partial_values(stdout: str) -> dict[str, str]:
     return values
 
 
-def _parse_output(step, argv, returncode, stdout, stderr, seconds) -> RunResult:
+def _parse_output(step, argv, returncode, stdout, stderr, seconds,
+                  fed_script: str | None = None) -> RunResult:
     errors = _ERROR_LINE.findall(stderr) + _ERROR_LINE.findall(stdout)
     failed_at = _FAILED_AT.search(stderr + stdout)
-    script_line = f"line {failed_at.group(2)}: {failed_at.group(3)}" if failed_at else None
+    script_line = None
+    if failed_at:
+        line, text = int(failed_at.group(2)), failed_at.group(3)
+        if fed_script is not None:  # read from STDIN: find the line in the kept script
+            line = _line_of(fed_script, text, line)
+        script_line = f"line {line}: {text}"
 
     def fail(reason):
         return SingularFailed(step, reason, argv=argv, returncode=returncode, stdout=stdout,

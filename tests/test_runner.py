@@ -11,7 +11,7 @@ import pytest
 
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_SINGULAR, EXIT_TIMEOUT, SingularFailed, SingularNotFound, SingularTimeout
-from mmode.singular import Singular, find_singular, run_singular, version_text
+from mmode.singular import PRELUDE, Singular, WarmStarts, find_singular, run_singular, version_text
 from conftest import ROOT
 
 SPEC = ROOT / "tests" / "golden" / "parabola-and-tangent-line" / "spec.yaml"
@@ -146,3 +146,37 @@ def test_the_text_report_lists_what_was_not_computed(fake, capsys):
     out = capsys.readouterr().out
     assert ("Not computed (what is not shown here is unknown, not absent): the singular "
             "locus of V1; the singular locus of V2; where V1 and V2 meet\n") in out
+
+
+@pytest.mark.singular
+def test_a_warm_start_gives_what_a_cold_start_gives_and_names_the_kept_line(tmp_path):
+    """A pre-started Singular reads the script after PRELUDE from stdin: same results,
+    and a failure names the line of the kept script (Singular counts STDIN lines its
+    own way)."""
+    ok = PRELUDE + ('print("@@MMODE_BEGIN@@");\nring r = 0,(x,y),dp;\n'
+                    'print("@@R primes " + string(size(minAssGTZ(ideal(x*y)))));\n'
+                    'print("@@MMODE_OK@@");\nquit;\n')
+    bad = PRELUDE + ('print("@@MMODE_BEGIN@@");\nring r = 0,(x,y),dp;\n'
+                     'int k = 1;\nnotAProcedure(k);\nprint("@@MMODE_OK@@");\nquit;\n')
+    cold = run_singular(find_singular(), ok, step="cold", timeout=30).values
+    singular = find_singular()
+    singular.warm = WarmStarts(singular, 2)
+    singular.warm.fill()
+    try:
+        assert run_singular(singular, ok, step="warm", timeout=30).values == cold == {"primes": "2"}
+        with pytest.raises(SingularFailed) as e:
+            run_singular(singular, bad, step="bad", timeout=30, keep_dir=tmp_path)
+        assert e.value.script_line == "line 6: notAProcedure(k);"
+        assert (tmp_path / "bad.sing").read_text().splitlines()[5] == "notAProcedure(k);"
+        idle = list(singular.warm.idle)
+        assert len(idle) == 2  # each taken process was replaced
+    finally:
+        singular.warm.close()
+    assert all(p.poll() is not None for p in idle)
+
+
+def test_every_script_starts_with_the_prelude_a_warm_start_has_read():
+    from mmode.render import render_script
+    script = render_script("points.sing.j2", step="s", mmode_version="0", names=["v1"],
+                           primes=[], sections=[], mode_sections=[], candidates=["v1"])
+    assert script.startswith(PRELUDE)
