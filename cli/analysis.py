@@ -176,7 +176,14 @@ def _keep_orbits_as_parts(a: Analysis) -> None:
 def _decompose(a: Analysis) -> Analysis:
     equations = _ideal_text(a, a.mechanism.equations)
     split = linear_split(a.mechanism.equations, a.names)
-    common = {"equations": equations, "split": split, "sub_algorithm": "minAssGTZ"}
+    common = {"equations": equations, "split": split}
+
+    def sub_algorithm(algorithm: str) -> str:
+        # Each runner of the race keeps its algorithm for the intersections and singular
+        # loci too, so the race picks the faster whole pipeline (minAssChar halves the
+        # 4-bar's intersections); the split's pieces go to minAssGTZ.
+        return algorithm if algorithm in PORTFOLIO else "minAssGTZ"
+
     if a.options.algorithm == "auto":
         # No algorithm wins everywhere (minAssChar is 300x faster on the slider-crank,
         # minAssGTZ is the one that finishes on a Bricard 6R, and only the split on
@@ -186,7 +193,8 @@ def _decompose(a: Analysis) -> Analysis:
         # which did not finish on any such system here (the Tsai 3-UPU).
         algorithms = ("minAssSplit", "minAssChar") if split else PORTFOLIO
         scripts = {f"{step}-{alg}": a.script("decompose.sing.j2", f"{step}-{alg}",
-                                             algorithm=alg, **common)
+                                             algorithm=alg, sub_algorithm=sub_algorithm(alg),
+                                             **common)
                    for alg in algorithms}
         label, result = run_first(a.options.singular, scripts, timeout=a.options.timeout,
                                   keep_dir=a.options.keep_dir)
@@ -197,7 +205,8 @@ def _decompose(a: Analysis) -> Analysis:
         if a.options.algorithm == "minAssSplit" and not split:
             raise SpecError([f"{a.mechanism.path}: --decomposition minAssSplit needs variables "
                              "that enter the equations linearly"])
-        v = a.run("decompose.sing.j2", "decompose", algorithm=a.options.algorithm, **common)
+        v = a.run("decompose.sing.j2", "decompose", algorithm=a.options.algorithm,
+                  sub_algorithm=sub_algorithm(a.options.algorithm), **common)
     _read_decomposition(a, v)
     return a
 
