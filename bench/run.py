@@ -157,6 +157,12 @@ def fmt(x, unit="s"):
     return "-" if x is None else (f"{x:.3f} {unit}" if unit == "s" else f"{x:.1f}x")
 
 
+def overhead_target(floor: float | None) -> float | None:
+    """The issue's bound on mmode's whole process: 1.5 x the one-script floor plus 0.4 s
+    of fixed start-up (Python, imports)."""
+    return None if floor is None else 1.5 * floor + 0.4
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("specs", nargs="*", type=Path)
@@ -183,7 +189,10 @@ def main(argv=None):
         results["mechanisms"][Path(spec).stem] = {
             "mmode": mm, "literal": lit, "floor": floor, "literal_total": lit_total,
             "speedup_vs_literal": ratio(lit_total, mm["singular"]),
-            "overhead_vs_floor": ratio(mm["process"], floor)}
+            "overhead_vs_floor": ratio(mm["process"], floor),
+            "overhead_target": overhead_target(floor),
+            "overhead_target_met": (None if floor is None
+                                    else mm["process"] <= overhead_target(floor))}
         print(f"\n{Path(spec).stem}  (median of {args.runs})"
               + ("" if mm["status"] == "ok" else f"  [mmode hit its {args.timeout:g} s limit]"))
         print(f"  {'stage':<16}{'mmode':>12}{'literal':>12}{'speed-up':>10}")
@@ -195,6 +204,10 @@ def main(argv=None):
               f"{fmt(ratio(lit_total, mm['singular']), 'x'):>10}")
         print(f"  {'mmode process':<16}{fmt(mm['process']):>12}   floor {fmt(floor)}"
               f"   overhead {fmt(ratio(mm['process'], floor), 'x')}")
+        if floor is not None:
+            target = overhead_target(floor)
+            print(f"  {'target':<16}{fmt(target):>12}   (1.5 x floor + 0.4 s): "
+                  + ("met" if mm["process"] <= target else "NOT met"))
         for note in lit["unfinished"]:
             print(f"  literal: {note} (counted as the bound)")
     if args.json:

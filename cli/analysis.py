@@ -26,7 +26,7 @@ from .polynomials import ExprError, Poly, format_poly, parse_ideal, to_singular
 from .render import render_script
 from .results import (Component, Field, IntersectionMultiplicity, Mode, Report,
                       SingularPoint, SingularSetPart, TangentCone)
-from .singular import RunResult, Singular, run_first, run_singular, version_text
+from .singular import RunResult, Singular, cpu_count, run_first, run_singular, version_text
 from .spec import Mechanism
 
 PORTFOLIO = ("minAssChar", "minAssGTZ")  # raced by --decomposition auto (with minAssSplit)
@@ -474,46 +474,81 @@ def analyse_points(a: Analysis) -> Analysis:
             defer=route == "modular" or (route == "auto" and degree > 1)))
     # Orbits are independent: one Singular process per core, each taking its share of
     # the orbits in turn (a process start and library load cost about 40 ms each).
-    workers = max(1, min(len(contexts), len(os.sched_getaffinity(0))))
-    batches = [list(range(b, len(contexts), workers)) for b in range(workers)]
+    workers = max(1, min(len(contexts), cpu_count()))
+    batches = [list(range(b, len(contexts), workers)) for b in range(workers)
+               if b < len(contexts)]
+    failure = None
+    retry: list[list[int]] = []
+    for batch, values, error in _run_point_batches(a, pairs, contexts, batches):
+        failure = failure or error
+        unfinished = _read_batch(a, pairs, batch, values)
+        if isinstance(error, SingularTimeout) and len(unfinished) > 1:
+            # The first hit the limit; the others never started: each gets a run of
+            # its own rather than sharing that point's fate.
+            retry += [[k] for k in unfinished[1:]]
+            unfinished = unfinished[:1]
+        _not_computed_at(a, unfinished)
+    for batch, values, error in _run_point_batches(a, pairs, contexts, retry):
+        _not_computed_at(a, _read_batch(a, pairs, batch, values))
+    if failure:
+        deferred = [p.id for o in a.orbits if o.points
+                    for im in o.points[0].intersection_multiplicities if im.method == "deferred"
+                    for p in o.points]
+        if deferred:
+            a.not_computed.append("the intersection multiplicities left to the modular "
+                                  "route at " + ", ".join(dict.fromkeys(deferred)))
+        raise failure
+    for orbit in a.orbits:
+        _deferred_delta_adic(a, orbit)
+    return a
+
+
+def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[list[int]]):
+    """Run each batch of points (indices into a.orbits) in a Singular process of its own,
+    concurrently; yield (batch, values printed, the error or None) in order."""
     jobs = []
-    for batch in batches:
-        step = a.next_step("point" + "+".join(str(k + 1) for k in batch))
-        jobs.append((batch, step, _local_script(a, step, pairs,
-                                                [contexts[k] for k in batch])))
+    for b, batch in enumerate(batches, start=1):
+        label = ("point" + "+".join(str(k + 1) for k in batch) if len(batch) <= 4
+                 else f"points-batch{b}")
+        step = a.next_step(label)
+        jobs.append((batch, step, _local_script(a, step, pairs, [contexts[k] for k in batch])))
+    if not jobs:
+        return
 
     def run(job):
         _, step, script = job
         return run_singular(a.options.singular, script, step=step,
                             timeout=a.options.timeout, keep_dir=a.options.keep_dir)
 
-    with ThreadPoolExecutor(max_workers=workers) as pool:
+    with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
         futures = [pool.submit(run, job) for job in jobs]
-        failure = None
         for (batch, _, _), future in zip(jobs, futures):
             try:
-                values = a.record(future.result())
+                yield batch, a.record(future.result()), None
             except SingularTimeout as e:  # keep the points that finished
-                failure = failure or e
                 a.timings[e.step] = e.seconds
                 a.note_values(e.values)
-                values = e.values
+                yield batch, e.values, e
             except MmodeError as e:
-                failure = failure or e
-                values = {}
-            for place, k in enumerate(batch, start=1):
-                orbit, v = a.orbits[k], _point_values(values, place)
-                if v.get("point.done") == "1":
-                    _read_local(a, orbit, v, pairs)
-                else:
-                    a.not_computed.append("the local analysis (modes, tangent cone, "
-                                          "multiplicities) at "
-                                          + ", ".join(p.id for p in orbit.points))
-    if failure:
-        raise failure
-    for orbit in a.orbits:
-        _deferred_delta_adic(a, orbit)
-    return a
+                yield batch, {}, e
+
+
+def _read_batch(a: Analysis, pairs, batch: list[int], values: dict) -> list[int]:
+    """Read the points of a batch that finished; return the others, in order."""
+    unfinished = []
+    for place, k in enumerate(batch, start=1):
+        v = _point_values(values, place)
+        if v.get("point.done") == "1":
+            _read_local(a, a.orbits[k], v, pairs)
+        else:
+            unfinished.append(k)
+    return unfinished
+
+
+def _not_computed_at(a: Analysis, orbit_indices: list[int]) -> None:
+    for k in orbit_indices:
+        a.not_computed.append("the local analysis (modes, tangent cone, multiplicities) at "
+                              + ", ".join(p.id for p in a.orbits[k].points))
 
 
 def _point_context(a: Analysis, orbit: Orbit, reductions, *, force: bool,
@@ -818,25 +853,31 @@ def certify_real_motions(a: Analysis) -> Analysis:
         return [to_singular(Poly.var(n, (shift + t) % n) - Poly.const(n, values[(shift + t) % 4]),
                             a.names) for t in range(d)]
 
-    sections, owner = [], []
-    for k, mode in todo:
-        tries = [_random_planes(a, rng, mode.dimension)] + \
-            [coordinate_planes(mode.dimension, t) for t in range(min(n, 4))]
-        for planes in tries:
-            sections.append({"prime": _ideal_text(a, a.mode_ideals[k]), "hyperplanes": planes,
-                             "singular": [_ideal_text(a, c) for c in a.mode_singular_ideals[k]]})
-            owner.append(mode)
-    v = a.run("points.sing.j2", "real", primes=[], sections=[], mode_sections=sections,
-              candidates=_ideal_text(a, _candidates(n)))
-    for k, mode in enumerate(owner, start=1):
-        # a plane containing a whole component gives no zero-dimensional prime: skipped
-        minpolys = [v[key] for key in (f"msection.{k}.{m}.minpoly"
-                                       for m in range(1, _int(v, f"msection.{k}.count") + 1))
-                    if key in v]
-        real = any(nf.real_root_count(_univariate(a.parse(text, ("T",))[0], n)) > 0
-                   for text in minpolys)
-        if real and v[f"msection.{k}.avoids_singular_locus"] == "1":
-            mode.real_motion = True
+    # Planes v_k = small values first: their sections are small (rational data of
+    # height 1), where a random plane's can cost ten times more.
+    tries = {k: [coordinate_planes(mode.dimension, t) for t in range(min(n, 4))] +
+             [_random_planes(a, rng, mode.dimension)] for k, mode in todo}
+    # One round of sections per try, each for the modes still undecided: most modes
+    # show a real point on the first, and a warm Singular makes a round cheap.
+    for round_ in range(max(len(t) for t in tries.values())):
+        owner = [(k, mode) for k, mode in todo if not mode.real_motion and round_ < len(tries[k])]
+        if not owner:
+            break
+        sections = [{"prime": _ideal_text(a, a.mode_ideals[k]),
+                     "hyperplanes": tries[k][round_],
+                     "singular": [_ideal_text(a, c) for c in a.mode_singular_ideals[k]]}
+                    for k, _ in owner]
+        v = a.run("points.sing.j2", "real", primes=[], sections=[], mode_sections=sections,
+                  candidates=_ideal_text(a, _candidates(n)))
+        for s, (_, mode) in enumerate(owner, start=1):
+            # a plane containing a whole component gives no zero-dimensional prime: skipped
+            minpolys = [v[key] for key in (f"msection.{s}.{m}.minpoly"
+                                           for m in range(1, _int(v, f"msection.{s}.count") + 1))
+                        if key in v]
+            real = any(nf.real_root_count(_univariate(a.parse(text, ("T",))[0], n)) > 0
+                       for text in minpolys)
+            if real and v[f"msection.{s}.avoids_singular_locus"] == "1":
+                mode.real_motion = True
     return a
 
 

@@ -83,10 +83,10 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
     out = out or sys.stdout
     warm = None
     try:
-        from .singular import WarmStarts, find_singular
+        from .singular import WarmStarts, cpu_count, find_singular
         singular = find_singular(singular_path)
         # Singular starts loading its libraries now, while the rest of mmode is imported.
-        warm = singular.warm = WarmStarts(singular, len(os.sched_getaffinity(0)))
+        warm = singular.warm = WarmStarts(singular, cpu_count())
         warm.fill()
 
         from .analysis import Options, analyze as run

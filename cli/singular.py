@@ -81,11 +81,18 @@ class WarmStarts:
                 _argv(self.singular, 1, None), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                 stderr=subprocess.PIPE, cwd=self.home.name, env=_environment(self.home.name),
                 text=True, start_new_session=True)
-            proc.stdin.write(PRELUDE)
-            proc.stdin.flush()
-            return proc
         except (OSError, ValueError):
             return None  # the cold start reports what is wrong
+        try:
+            proc.stdin.write(PRELUDE)
+            proc.stdin.flush()
+        except BaseException as e:  # it died at once, or Ctrl-C: not used, not left
+            _kill_group(proc)
+            proc.communicate()
+            if isinstance(e, (OSError, ValueError)):
+                return None
+            raise
+        return proc
 
     def take(self) -> subprocess.Popen | None:
         """A live pre-started process, replaced by a new one; None if there is none."""
@@ -97,7 +104,12 @@ class WarmStarts:
                 proc.communicate()
             else:
                 return None
-        self.fill()
+        try:
+            self.fill()
+        except BaseException:
+            _kill_group(proc)
+            proc.communicate()
+            raise
         return proc
 
     def close(self) -> None:
@@ -108,6 +120,14 @@ class WarmStarts:
             _kill_group(proc)
             proc.communicate()
         self.home.cleanup()
+
+
+def cpu_count() -> int:
+    """The cores this process may use (all of them where affinity is unknown)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # macOS
+        return os.cpu_count() or 1
 
 
 def _environment(home: str) -> dict[str, str]:
@@ -190,8 +210,9 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
         proc = None
         if singular.warm is not None and seed == 1 and script.startswith(PRELUDE):
             proc = singular.warm.take()
-        rest = script[len(PRELUDE):] if proc is not None else None
         start = time.monotonic()
+        if proc is not None:
+            _feed(proc, script[len(PRELUDE):])
         if proc is None:
             try:
                 proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
@@ -201,7 +222,7 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
             except OSError as e:
                 raise SingularNotFound(f"cannot start {singular.path}: {e.strerror}") from None
         try:
-            stdout, stderr = _communicate(proc, start + timeout, cancel, rest)
+            stdout, stderr = _communicate(proc, start + timeout, cancel)
         except subprocess.TimeoutExpired:
             _kill_group(proc)
             stdout, stderr = proc.communicate()
@@ -217,25 +238,36 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
             raise
         seconds = time.monotonic() - start
         _keep_output(folder, step, stdout, stderr, keep_dir)
-    return _parse_output(step, argv, proc.returncode, stdout, stderr, seconds,
-                         script if rest is not None else None)
+    return _parse_output(step, argv, proc.returncode, stdout, stderr, seconds, script)
 
 
-def _communicate(proc: subprocess.Popen, deadline: float, cancel: threading.Event | None,
-                 script: str | None = None):
-    """communicate() (feeding ``script`` to a pre-started process's stdin) until the
-    deadline, looking at ``cancel`` every 20 ms.  Retrying communicate(), the
-    input (given to the first call only) goes on where it stopped."""
+def _feed(proc: subprocess.Popen, text: str) -> None:
+    """Write the rest of a script to a warm process's stdin from a thread of its own
+    (a script longer than the pipe holds must not wait for communicate()), then close
+    it; communicate() is left only stdout and stderr to read."""
+    pipe, proc.stdin = proc.stdin, None
+
+    def write():
+        try:
+            pipe.write(text)
+            pipe.close()
+        except (OSError, ValueError):  # the process died or was killed: nothing to feed
+            pass
+
+    threading.Thread(target=write, daemon=True).start()
+
+
+def _communicate(proc: subprocess.Popen, deadline: float, cancel: threading.Event | None):
+    """communicate() until the deadline, looking at ``cancel`` every 20 ms."""
     if cancel is None:
-        return proc.communicate(script, timeout=max(0.0, deadline - time.monotonic()))
+        return proc.communicate(timeout=max(0.0, deadline - time.monotonic()))
     while True:
         left = deadline - time.monotonic()
         if cancel.is_set() or left <= 0:
             raise subprocess.TimeoutExpired(proc.args, 0)
         try:
-            return proc.communicate(script, timeout=min(0.02, left))
+            return proc.communicate(timeout=min(0.02, left))
         except subprocess.TimeoutExpired:
-            script = None
             continue
 
 
@@ -262,13 +294,15 @@ def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
     threads = [threading.Thread(target=work, args=item, daemon=True) for item in scripts.items()]
     for t in threads:
         t.start()
-    with done:
-        while not any(isinstance(r, RunResult) for r in outcome.values()) \
-                and len(outcome) < len(scripts):
-            done.wait()
-    cancel.set()
-    for t in threads:
-        t.join()
+    try:
+        with done:
+            while not any(isinstance(r, RunResult) for r in outcome.values()) \
+                    and len(outcome) < len(scripts):
+                done.wait()
+    finally:  # Ctrl-C too: every runner kills its process group on cancel
+        cancel.set()
+        for t in threads:
+            t.join()
     for label, result in outcome.items():
         if isinstance(result, RunResult):
             return label, result
@@ -279,12 +313,19 @@ def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
     raise (timeouts or errors)[0]
 
 
-def _line_of(script: str, text: str, near: int) -> int:
-    """The line of the script holding ``text`` nearest to line ``near`` (Singular counts
-    the lines it reads from STDIN its own way)."""
-    lines = [k for k, line in enumerate(script.splitlines(), start=1)
-             if line.rstrip() == text.rstrip()]
-    return min(lines, key=lambda k: abs(k - near)) if lines else near
+def _line_of(script: str, where: str, line: int, text: str) -> int:
+    """The line of the kept script that Singular's "in or before WHERE line N: TEXT"
+    means: WHERE is the file, STDIN, or ::proc (N then counts from the proc's header,
+    give or take a line); of the lines holding TEXT, the one nearest to that."""
+    lines = script.splitlines()
+    if where.startswith("::"):
+        header = next((k for k, l in enumerate(lines, start=1)
+                       if l.startswith(f"proc {where[2:]}(")), None)
+        if header is not None:
+            line = header + line - 1
+    # Singular quotes the statement, which inside a block is only part of the line.
+    matches = [k for k, l in enumerate(lines, start=1) if text.strip() and text.strip() in l]
+    return min(matches, key=lambda k: abs(k - line)) if matches else line
 
 
 def _kill_group(proc: subprocess.Popen) -> None:
@@ -328,15 +369,13 @@ def _partial_values(stdout: str) -> dict[str, str]:
 
 
 def _parse_output(step, argv, returncode, stdout, stderr, seconds,
-                  fed_script: str | None = None) -> RunResult:
+                  script: str = "") -> RunResult:
     errors = _ERROR_LINE.findall(stderr) + _ERROR_LINE.findall(stdout)
     failed_at = _FAILED_AT.search(stderr + stdout)
     script_line = None
     if failed_at:
-        line, text = int(failed_at.group(2)), failed_at.group(3)
-        if fed_script is not None:  # read from STDIN: find the line in the kept script
-            line = _line_of(fed_script, text, line)
-        script_line = f"line {line}: {text}"
+        where, line, text = failed_at.group(1), int(failed_at.group(2)), failed_at.group(3)
+        script_line = f"line {_line_of(script, where, line, text)}: {text}"
 
     def fail(reason):
         return SingularFailed(step, reason, argv=argv, returncode=returncode, stdout=stdout,

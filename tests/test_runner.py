@@ -11,7 +11,8 @@ import pytest
 
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_SINGULAR, EXIT_TIMEOUT, SingularFailed, SingularNotFound, SingularTimeout
-from mmode.singular import PRELUDE, Singular, WarmStarts, find_singular, run_singular, version_text
+from mmode.singular import (PRELUDE, Singular, WarmStarts, find_singular, run_first,
+                            run_singular, version_text)
 from conftest import ROOT
 
 SPEC = ROOT / "tests" / "golden" / "parabola-and-tangent-line" / "spec.yaml"
@@ -180,3 +181,76 @@ def test_every_script_starts_with_the_prelude_a_warm_start_has_read():
     script = render_script("points.sing.j2", step="s", mmode_version="0", names=["v1"],
                            primes=[], sections=[], mode_sections=[], candidates=["v1"])
     assert script.startswith(PRELUDE)
+
+
+@pytest.mark.singular
+def test_a_script_longer_than_a_pipe_holds_runs_warm_in_the_race():
+    """The rest of a script goes to a warm process's stdin from a thread of its own:
+    a script far over the pipe's 64 KiB must not stall the race until its time limit."""
+    filler = "".join(f"// filler line {k}: {'x' * 60}\n" for k in range(4000))  # ~300 KB
+    script = PRELUDE + filler + ('print("@@MMODE_BEGIN@@");\nprint("@@R done 1");\n'
+                                 'print("@@MMODE_OK@@");\nquit;\n')
+    singular = find_singular()
+    singular.warm = WarmStarts(singular, 2)
+    singular.warm.fill()
+    try:
+        start = time.monotonic()
+        label, result = run_first(singular, {"a": script, "b": script}, timeout=20)
+        assert result.values == {"done": "1"}
+        assert time.monotonic() - start < 10
+    finally:
+        singular.warm.close()
+
+
+@pytest.mark.singular
+def test_an_error_inside_a_procedure_names_the_kept_script_line(tmp_path):
+    """Singular counts lines from a procedure's header; the report must name the line
+    of the kept script, also where two procedures hold the same text."""
+    body = "{\n  int k = 1;\n  if (%s) { notAProcedure(k); }\n}\n"
+    script = (PRELUDE + 'print("@@MMODE_BEGIN@@");\n'
+              + "proc first()\n" + body % "0" + "proc second()\n" + body % "1"
+              + "first();\nsecond();\nprint(\"@@MMODE_OK@@\");\nquit;\n")
+    line = script.splitlines().index("proc second()") + 1 + 3
+    assert script.splitlines()[line - 1] == "  if (1) { notAProcedure(k); }"
+    for warm in (False, True):
+        singular = find_singular()
+        if warm:
+            singular.warm = WarmStarts(singular, 1)
+            singular.warm.fill()
+        try:
+            with pytest.raises(SingularFailed) as e:
+                run_singular(singular, script, step="procs", timeout=30)
+            assert e.value.script_line.startswith(f"line {line}: ")
+            assert "notAProcedure(k);" in e.value.script_line
+        finally:
+            if warm:
+                singular.warm.close()
+
+
+@pytest.mark.singular
+def test_a_batch_of_points_that_hits_the_limit_leaves_its_other_points_a_run_each(monkeypatch):
+    """The 4-bar's three points on at most two cores: points 1 and 3 share a run. If that
+    run hangs on point 1 (a stand-in for a hard point: the error path only), point 3,
+    never started, gets a run of its own and is analysed; point 1 is marked."""
+    import os
+    from mmode import analysis
+    from mmode.spec import load_spec
+    if len(os.sched_getaffinity(0)) < 2:
+        pytest.skip("needs two cores for the batch 1+3")
+    real = analysis.run_singular
+
+    def hang_on_batches(singular, script, *, step, timeout, **kw):
+        if "-point1+3" in step:
+            raise SingularTimeout(step, timeout, {})
+        return real(singular, script, step=step, timeout=timeout, **kw)
+
+    monkeypatch.setattr(analysis, "run_singular", hang_on_batches)
+    mechanism = load_spec(ROOT / "mechanisms" / "four-bar-equal-links.yaml")
+    report = analysis.analyze(mechanism, analysis.Options(find_singular(), timeout=60))
+    assert report.status == "timeout"
+    by_id = {p.id: p for p in report.singular_points}
+    assert by_id["q1"].modes == []
+    assert len(by_id["q3"].modes) == 2 and len(by_id["q2"].modes) == 2
+    assert [im.value for im in by_id["q3"].intersection_multiplicities] == [1]  # the paper
+    assert report.not_computed == [
+        "the local analysis (modes, tangent cone, multiplicities) at q1"]
