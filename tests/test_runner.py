@@ -254,3 +254,33 @@ def test_a_batch_of_points_that_hits_the_limit_leaves_its_other_points_a_run_eac
     assert [im.value for im in by_id["q3"].intersection_multiplicities] == [1]  # the paper
     assert report.not_computed == [
         "the local analysis (modes, tangent cone, multiplicities) at q1"]
+
+
+def test_ctrl_c_during_the_race_leaves_no_process(fake):
+    """KeyboardInterrupt while two runs race: both process groups are killed, and the
+    idle warm processes too."""
+    import os
+    import signal
+    import threading
+    singular = fake("sleep 47.25")
+    singular.warm = WarmStarts(singular, 2)
+    singular.warm.fill()
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            run_first(singular, {"a": "quit;\n", "b": "quit;\n"}, timeout=20)
+    finally:
+        timer.cancel()
+        singular.warm.close()
+    time.sleep(0.3)
+    assert not [pid for pid in os.listdir("/proc") if pid.isdigit() and not _gone(int(pid))
+                and b"47.25" in _cmdline(pid)]
+
+
+def _cmdline(pid: str) -> bytes:
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return f.read()
+    except OSError:
+        return b""
