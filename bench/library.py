@@ -39,13 +39,16 @@ def row(spec: Path, timeout: float) -> list[str]:
         return [mech.name, _short_source(mech.source), str(len(mech.variables)),
                 f"exit {status}", "", "", "", "", f"{seconds:.1f} s"]
     r = json.loads(out.getvalue())
+    # * a singular mode; ? its singular locus was not computed (time limit)
+    dims = ", ".join(str(m["dimension"]) + {True: "", False: "*", None: "?"}[m["smooth"]]
+                     for m in r["modes"])
     if status == 4:  # the time limit: what finished is in the report
-        dims = ", ".join(str(m["dimension"]) + ("" if m["smooth"] is not False else "*")
-                         for m in r["modes"])
+        parts = r["singular_set"]
+        found = (f"{len(parts)} of dimension " + ", ".join(str(s["dimension"]) for s in parts)
+                 if parts else "none")
         return [mech.name, _short_source(mech.source), str(len(mech.variables)),
-                str(len(r["modes"])), dims, "?", "not reached (time limit)", "",
-                f"{seconds:.1f} s (limit)"]
-    dims = ", ".join(str(m["dimension"]) + ("" if m["smooth"] else "*") for m in r["modes"])
+                str(len(r["modes"])), dims, "?", f"{found} so far; not computed: "
+                + "; ".join(r["not_computed"]), "", f"{seconds:.1f} s (limit)"]
     pts = [p for p in r["singular_points"] if p["generic_point_of"] is None]
     real = sum(p["real"] for p in pts)
     tangential = sum(1 for p in r["singular_points"] for i in p["intersection_multiplicities"]
@@ -68,7 +71,8 @@ def _real_column(modes) -> str:
 
 
 def table(timeout: float) -> str:
-    header = ["mechanism", "source", "variables", "modes", "DOF of the modes (* singular)",
+    header = ["mechanism", "source", "variables", "modes",
+              "DOF of the modes (* singular, ? not known: time limit)",
               "real (m motion, r rigid, c complex only)", "isolated singular points",
               "tangential meetings", "time"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]

@@ -87,7 +87,7 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
         singular = find_singular(singular_path)
         # Singular starts loading its libraries now, while the rest of mmode is imported.
         warm = singular.warm = WarmStarts(singular, cpu_count())
-        warm.fill()
+        warm.fill_in_background()
 
         from .analysis import Options, analyze as run
         from .report import OutputFormat

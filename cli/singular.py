@@ -63,17 +63,43 @@ class WarmStarts:
     def __init__(self, singular: Singular, size: int):
         self.singular, self.size = singular, size
         self.idle: list[subprocess.Popen] = []
+        self.starting = 0
         self.lock = threading.Lock()
         self.closed = False
         self.home = tempfile.TemporaryDirectory(prefix="mmode-warm-")
 
     def fill(self) -> None:
-        with self.lock:
-            while not self.closed and len(self.idle) < self.size:
-                proc = self._spawn()
-                if proc is None:
+        """Start processes until ``size`` are idle or starting (the lock is not held
+        while one starts, so a run can take an idle one meanwhile)."""
+        while True:
+            with self.lock:
+                if self.closed or len(self.idle) + self.starting >= self.size:
                     return
-                self.idle.append(proc)
+                self.starting += 1
+            proc = None
+            try:
+                proc = self._spawn()
+            finally:
+                with self.lock:
+                    self.starting -= 1
+                    if proc is not None and not self.closed:
+                        self.idle.append(proc)
+                        proc = None
+                if proc is not None:  # closed meanwhile
+                    _kill_group(proc)
+                    proc.communicate()
+            if proc is None and self.closed:
+                return
+
+    def fill_in_background(self) -> None:
+        """fill() from a thread: starting a process costs the caller ~20 ms."""
+        threading.Thread(target=self._fill_quietly, daemon=True).start()
+
+    def _fill_quietly(self) -> None:
+        try:
+            self.fill()
+        except Exception:  # noqa: BLE001 - a warm start is an optimisation only
+            pass
 
     def _spawn(self) -> subprocess.Popen | None:
         try:
@@ -95,22 +121,16 @@ class WarmStarts:
         return proc
 
     def take(self) -> subprocess.Popen | None:
-        """A live pre-started process, replaced by a new one; None if there is none."""
+        """A live pre-started process, or None if none is idle (then a cold start).
+        It is replaced when a run ends (:meth:`fill_in_background`), not now: a new
+        process loading libraries would compete for the cores with the run."""
         with self.lock:
             while self.idle:
                 proc = self.idle.pop(0)
                 if proc.poll() is None:
-                    break
+                    return proc
                 proc.communicate()
-            else:
-                return None
-        try:
-            self.fill()
-        except BaseException:
-            _kill_group(proc)
-            proc.communicate()
-            raise
-        return proc
+        return None
 
     def close(self) -> None:
         with self.lock:
@@ -221,24 +241,46 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
                                         start_new_session=True)
             except OSError as e:
                 raise SingularNotFound(f"cannot start {singular.path}: {e.strerror}") from None
+        cancelled = _stop_on(cancel, proc)
         try:
-            stdout, stderr = _communicate(proc, start + timeout, cancel)
+            stdout, stderr = proc.communicate(timeout=max(0.0, start + timeout - time.monotonic()))
         except subprocess.TimeoutExpired:
             _kill_group(proc)
             stdout, stderr = proc.communicate()
-            if cancel is not None and cancel.is_set():
-                stdout += "// mmode: stopped here, another run of the portfolio finished first\n"
-                _keep_output(folder, step, stdout, stderr, keep_dir)
-                raise Cancelled(step) from None
             _keep_output(folder, step, stdout, stderr, keep_dir)
             raise SingularTimeout(step, timeout, _partial_values(stdout)) from None
         except BaseException:
             _kill_group(proc)
             proc.communicate()
             raise
+        finally:
+            if singular.warm is not None:  # a core is free again: start the next one
+                singular.warm.fill_in_background()
         seconds = time.monotonic() - start
+        if cancelled.is_set():
+            stdout += "// mmode: stopped here, another run of the portfolio finished first\n"
+            _keep_output(folder, step, stdout, stderr, keep_dir)
+            raise Cancelled(step)
         _keep_output(folder, step, stdout, stderr, keep_dir)
     return _parse_output(step, argv, proc.returncode, stdout, stderr, seconds, script)
+
+
+def _stop_on(cancel: threading.Event | None, proc: subprocess.Popen) -> threading.Event:
+    """Kill proc's process group as soon as ``cancel`` is set while it runs (a thread
+    waits on the event: no polling delay for the race's winner).  The returned event
+    says whether that happened."""
+    stopped = threading.Event()
+    if cancel is None:
+        return stopped
+
+    def watch():
+        cancel.wait()
+        if proc.poll() is None:
+            stopped.set()
+            _kill_group(proc)
+
+    threading.Thread(target=watch, daemon=True).start()
+    return stopped
 
 
 def _feed(proc: subprocess.Popen, text: str) -> None:
@@ -255,20 +297,6 @@ def _feed(proc: subprocess.Popen, text: str) -> None:
             pass
 
     threading.Thread(target=write, daemon=True).start()
-
-
-def _communicate(proc: subprocess.Popen, deadline: float, cancel: threading.Event | None):
-    """communicate() until the deadline, looking at ``cancel`` every 20 ms."""
-    if cancel is None:
-        return proc.communicate(timeout=max(0.0, deadline - time.monotonic()))
-    while True:
-        left = deadline - time.monotonic()
-        if cancel.is_set() or left <= 0:
-            raise subprocess.TimeoutExpired(proc.args, 0)
-        try:
-            return proc.communicate(timeout=min(0.02, left))
-        except subprocess.TimeoutExpired:
-            continue
 
 
 def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,

@@ -169,8 +169,11 @@ def test_a_warm_start_gives_what_a_cold_start_gives_and_names_the_kept_line(tmp_
             run_singular(singular, bad, step="bad", timeout=30, keep_dir=tmp_path)
         assert e.value.script_line == "line 6: notAProcedure(k);"
         assert (tmp_path / "bad.sing").read_text().splitlines()[5] == "notAProcedure(k);"
+        deadline = time.monotonic() + 10  # each taken process is replaced after its run
+        while len(singular.warm.idle) < 2 and time.monotonic() < deadline:
+            time.sleep(0.01)
         idle = list(singular.warm.idle)
-        assert len(idle) == 2  # each taken process was replaced
+        assert len(idle) == 2
     finally:
         singular.warm.close()
     assert all(p.poll() is not None for p in idle)
