@@ -12,8 +12,8 @@ from __future__ import annotations
 import os
 import random
 import re
+import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -515,22 +515,33 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
     if not jobs:
         return
 
-    def run(job):
-        _, step, script = job
-        return run_singular(a.options.singular, script, step=step,
-                            timeout=a.options.timeout, keep_dir=a.options.keep_dir)
+    outcomes: list = [None] * len(jobs)
 
-    with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
-        futures = [pool.submit(run, job) for job in jobs]
-        for (batch, _, _), future in zip(jobs, futures):
-            try:
-                yield batch, a.record(future.result()), None
-            except SingularTimeout as e:  # keep the points that finished
-                a.timings[e.step] = e.seconds
-                a.note_values(e.values)
-                yield batch, e.values, e
-            except MmodeError as e:
-                yield batch, {}, e
+    def run(k, step, script):
+        try:
+            outcomes[k] = run_singular(a.options.singular, script, step=step,
+                                       timeout=a.options.timeout, keep_dir=a.options.keep_dir)
+        except BaseException as e:  # noqa: BLE001 - handed to the caller below
+            outcomes[k] = e
+
+    # Plain threads (concurrent.futures would cost ~10 ms of imports on every run).
+    threads = [threading.Thread(target=run, args=(k, step, script), daemon=True)
+               for k, (_, step, script) in enumerate(jobs)]
+    for t in threads:
+        t.start()
+    for k, (batch, _, _) in enumerate(jobs):
+        threads[k].join()
+        outcome = outcomes[k]
+        if isinstance(outcome, SingularTimeout):  # keep the points that finished
+            a.timings[outcome.step] = outcome.seconds
+            a.note_values(outcome.values)
+            yield batch, outcome.values, outcome
+        elif isinstance(outcome, MmodeError):
+            yield batch, {}, outcome
+        elif isinstance(outcome, BaseException):
+            raise outcome
+        else:
+            yield batch, a.record(outcome), None
 
 
 def _read_batch(a: Analysis, pairs, batch: list[int], values: dict) -> list[int]:

@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import os
 from functools import lru_cache
-from importlib import resources
 
 import jinja2
 
@@ -60,10 +59,16 @@ def _bytecode_cache():
     return jinja2.FileSystemBytecodeCache(folder)
 
 
+def _templates_folder() -> str:
+    # The package's own folder (importlib.resources would cost ~9 ms of imports a run).
+    from . import templates
+    return os.path.dirname(os.path.abspath(templates.__file__))
+
+
 @lru_cache(maxsize=None)
 def script_environment() -> jinja2.Environment:
     env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(resources.files("mmode.templates"))),
+        loader=jinja2.FileSystemLoader(_templates_folder()),
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
         trim_blocks=True,
