@@ -3,13 +3,13 @@
 decompose -> find_points -> analyse_points -> certify_real_motions ->
 certify_real_points.  Each stage
 renders a template, runs Singular (a portfolio of decompositions raced in
-parallel; one run per Galois orbit of points, concurrently) and parses the
-marked results.  A stage that times out leaves what earlier stages found.
+parallel; the Galois orbits of points in at most one run per core, concurrently)
+and parses the marked results.  A stage that times out leaves what earlier stages
+found, and ``not_computed`` says what it did not reach.
 """
 
 from __future__ import annotations
 
-import os
 import random
 import re
 import threading
