@@ -474,9 +474,8 @@ def analyse_points(a: Analysis) -> Analysis:
             defer=route == "modular" or (route == "auto" and degree > 1)))
     # Orbits are independent: one Singular process per core, each taking its share of
     # the orbits in turn (a process start and library load cost about 40 ms each).
-    workers = max(1, min(len(contexts), cpu_count()))
-    batches = [list(range(b, len(contexts), workers)) for b in range(workers)
-               if b < len(contexts)]
+    workers = min(len(contexts), cpu_count())  # 0 when there are no points: no run
+    batches = [list(range(b, len(contexts), workers)) for b in range(workers)]
     failure = None
     retry: list[list[int]] = []
     for batch, values, error in _run_point_batches(a, pairs, contexts, batches):
