@@ -515,32 +515,43 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
         return
 
     outcomes: list = [None] * len(jobs)
+    # Set when the caller is done or gone (Ctrl-C, an error): the runs still going are
+    # killed, not left running on their own.
+    cancel = threading.Event()
 
     def run(k, step, script):
         try:
             outcomes[k] = run_singular(a.options.singular, script, step=step,
-                                       timeout=a.options.timeout, keep_dir=a.options.keep_dir)
+                                       timeout=a.options.timeout, keep_dir=a.options.keep_dir,
+                                       cancel=cancel)
         except BaseException as e:  # noqa: BLE001 - handed to the caller below
             outcomes[k] = e
 
     # Plain threads (concurrent.futures would cost ~10 ms of imports on every run).
     threads = [threading.Thread(target=run, args=(k, step, script), daemon=True)
                for k, (_, step, script) in enumerate(jobs)]
-    for t in threads:
-        t.start()
-    for k, (batch, _, _) in enumerate(jobs):
-        threads[k].join()
-        outcome = outcomes[k]
-        if isinstance(outcome, SingularTimeout):  # keep the points that finished
-            a.timings[outcome.step] = outcome.seconds
-            a.note_values(outcome.values)
-            yield batch, outcome.values, outcome
-        elif isinstance(outcome, MmodeError):
-            yield batch, {}, outcome
-        elif isinstance(outcome, BaseException):
-            raise outcome
-        else:
-            yield batch, a.record(outcome), None
+    started = []
+    try:
+        for t in threads:
+            t.start()
+            started.append(t)
+        for k, (batch, _, _) in enumerate(jobs):
+            threads[k].join()
+            outcome = outcomes[k]
+            if isinstance(outcome, SingularTimeout):  # keep the points that finished
+                a.timings[outcome.step] = outcome.seconds
+                a.note_values(outcome.values)
+                yield batch, outcome.values, outcome
+            elif isinstance(outcome, MmodeError):
+                yield batch, {}, outcome
+            elif isinstance(outcome, BaseException):
+                raise outcome
+            else:
+                yield batch, a.record(outcome), None
+    finally:
+        cancel.set()
+        for t in started:
+            t.join()
 
 
 def _read_batch(a: Analysis, pairs, batch: list[int], values: dict) -> list[int]:

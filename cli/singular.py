@@ -65,6 +65,7 @@ class WarmStarts:
         self.idle: list[subprocess.Popen] = []
         self.starting = 0
         self.lock = threading.Lock()
+        self.changed = threading.Condition(self.lock)
         self.closed = False
         self.home = tempfile.TemporaryDirectory(prefix="mmode-warm-")
 
@@ -81,14 +82,16 @@ class WarmStarts:
                 proc = self._spawn()
             finally:
                 with self.lock:
-                    self.starting -= 1
-                    if proc is not None and not self.closed:
+                    keep = proc is not None and not self.closed
+                    if keep:
                         self.idle.append(proc)
-                        proc = None
-                if proc is not None:  # closed meanwhile
+                if proc is not None and not keep:  # closed meanwhile
                     _kill_group(proc)
                     proc.communicate()
-            if proc is None and self.closed:
+                with self.lock:  # only now: close() waits for this
+                    self.starting -= 1
+                    self.changed.notify_all()
+            if proc is None:  # it cannot start: the cold start will say why
                 return
 
     def fill_in_background(self) -> None:
@@ -133,12 +136,16 @@ class WarmStarts:
         return None
 
     def close(self) -> None:
+        """Kill the idle processes, and any still starting, before returning."""
         with self.lock:
             self.closed = True
             idle, self.idle = self.idle, []
         for proc in idle:
             _kill_group(proc)
             proc.communicate()
+        with self.lock:
+            while self.starting:
+                self.changed.wait()
         self.home.cleanup()
 
 
@@ -255,7 +262,10 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
             raise
         finally:
             if singular.warm is not None:  # a core is free again: start the next one
-                singular.warm.fill_in_background()
+                try:
+                    singular.warm.fill_in_background()
+                except RuntimeError:  # no thread to be had: the next run starts cold
+                    pass
         seconds = time.monotonic() - start
         if cancelled.is_set():
             stdout += "// mmode: stopped here, another run of the portfolio finished first\n"
@@ -267,8 +277,8 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
 
 def _stop_on(cancel: threading.Event | None, proc: subprocess.Popen) -> threading.Event:
     """Kill proc's process group as soon as ``cancel`` is set while it runs (a thread
-    waits on the event: no polling delay for the race's winner).  The returned event
-    says whether that happened."""
+    waits on the event: no polling delay for the race's winner; callers set it when
+    they are done, in a ``finally``).  The returned event says whether that happened."""
     stopped = threading.Event()
     if cancel is None:
         return stopped
@@ -320,16 +330,18 @@ def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
             done.notify_all()
 
     threads = [threading.Thread(target=work, args=item, daemon=True) for item in scripts.items()]
-    for t in threads:
-        t.start()
+    started = []
     try:
+        for t in threads:
+            t.start()
+            started.append(t)
         with done:
             while not any(isinstance(r, RunResult) for r in outcome.values()) \
                     and len(outcome) < len(scripts):
                 done.wait()
     finally:  # Ctrl-C too: every runner kills its process group on cancel
         cancel.set()
-        for t in threads:
+        for t in started:
             t.join()
     for label, result in outcome.items():
         if isinstance(result, RunResult):

@@ -260,25 +260,59 @@ def test_a_batch_of_points_that_hits_the_limit_leaves_its_other_points_a_run_eac
 
 
 def test_ctrl_c_during_the_race_leaves_no_process(fake):
-    """KeyboardInterrupt while two runs race: both process groups are killed, and the
-    idle warm processes too."""
+    """KeyboardInterrupt while two runs race on warm processes: both process groups are
+    killed, and the idle warm processes too."""
+    singular = fake("sleep 47.25")
+    singular.warm = WarmStarts(singular, 3)
+    singular.warm.fill()
+    script = PRELUDE + "quit;\n"
+    _interrupt_once(lambda: len(singular.warm.idle) <= 1)  # both runners have theirs
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            run_first(singular, {"a": script, "b": script}, timeout=20)
+    finally:
+        singular.warm.close()
+    time.sleep(0.3)
+    assert _running("47.25") == []
+
+
+def test_ctrl_c_during_the_point_runs_leaves_no_process(fake, monkeypatch):
+    """KeyboardInterrupt while batches of points run: the runs still going are killed
+    before mmode gives up (they were left to run on their own)."""
+    from types import SimpleNamespace
+    from mmode import analysis
+    singular = fake("sleep 52.75")
+    monkeypatch.setattr(analysis, "_local_script", lambda a, step, pairs, points: "quit;\n")
+    steps = iter(range(1, 100))
+    a = SimpleNamespace(options=SimpleNamespace(singular=singular, timeout=30, keep_dir=None),
+                        next_step=lambda label: f"{next(steps):02d}-{label}")
+    _interrupt_once(lambda: len(_running("52.75")) >= 3)
+    with pytest.raises(KeyboardInterrupt):
+        list(analysis._run_point_batches(a, [], [{}] * 3, [[0], [1], [2]]))
+    time.sleep(0.3)
+    assert _running("52.75") == []
+
+
+def _interrupt_once(ready):
+    """SIGINT to this process once ready() holds (checked every 10 ms, for 10 s)."""
     import os
     import signal
     import threading
-    singular = fake("sleep 47.25")
-    singular.warm = WarmStarts(singular, 2)
-    singular.warm.fill()
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            run_first(singular, {"a": "quit;\n", "b": "quit;\n"}, timeout=20)
-    finally:
-        timer.cancel()
-        singular.warm.close()
-    time.sleep(0.3)
-    assert not [pid for pid in os.listdir("/proc") if pid.isdigit() and not _gone(int(pid))
-                and b"47.25" in _cmdline(pid)]
+
+    def fire():
+        deadline = time.monotonic() + 10
+        while not ready() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Thread(target=fire, daemon=True).start()
+
+
+def _running(tag: str) -> list[str]:
+    """Live processes whose command line holds tag."""
+    import os
+    return [pid for pid in os.listdir("/proc") if pid.isdigit() and not _gone(int(pid))
+            and tag.encode() in _cmdline(pid)]
 
 
 def _cmdline(pid: str) -> bytes:
@@ -287,3 +321,14 @@ def _cmdline(pid: str) -> bytes:
             return f.read()
     except OSError:
         return b""
+
+
+def test_a_binary_that_cannot_start_is_not_retried_for_ever(tmp_path):
+    import threading
+    warm = WarmStarts(Singular(str(tmp_path / "no-such-singular")), 2)
+    filling = threading.Thread(target=warm.fill, daemon=True)
+    filling.start()
+    filling.join(timeout=5)
+    alive = filling.is_alive()
+    warm.close()
+    assert not alive and warm.idle == []
