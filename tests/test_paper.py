@@ -118,6 +118,30 @@ def test_decomposition_routes_agree(spec):
     assert points[0] == points[1] == points[2]
 
 
+LIBRARY = sorted(p for p in (ROOT / "mechanisms").glob("*.yaml") if p.stem != "tsai-3upu")
+ROUTE_SECONDS = 20  # minAssChar on the Bricard 6R and minAssGTZ on r = 1/4 take far longer
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("spec", LIBRARY, ids=[p.stem for p in LIBRARY])
+def test_decomposition_routes_agree_on_the_library(spec):
+    """minAssGTZ and minAssChar, each where it finishes within ROUTE_SECONDS, give the
+    default route's primes and points (the Tsai 3-UPU, where only the split finishes,
+    is left out; the paper's two mechanisms are compared above without a bound)."""
+    auto = analyze_json(spec)
+    finished = []
+    for algorithm in ("minAssGTZ", "minAssChar"):
+        report = analyze_json(spec, partial_ok=True, decomposition=algorithm,
+                              timeout=ROUTE_SECONDS)
+        if report["status"] == "ok":
+            finished.append(algorithm)
+            assert [m["generators"] for m in report["modes"]] == \
+                [m["generators"] for m in auto["modes"]], algorithm
+            assert [p["coordinates"] for p in report["singular_points"]] == \
+                [p["coordinates"] for p in auto["singular_points"]], algorithm
+    assert finished, "neither minAssGTZ nor minAssChar finished"
+
+
 @pytest.mark.slow
 def test_tsai_3upu_has_the_translational_mode():
     """Walter & Husty: besides the translational mode, four other operation modes.
