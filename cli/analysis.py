@@ -21,7 +21,7 @@ from pathlib import Path
 
 from . import __version__
 from . import numberfield as nf
-from .errors import MmodeError, SingularFailed, SingularTimeout, SpecError
+from .errors import MmodeError, ResourceLimit, SingularFailed, SingularTimeout, SpecError
 from .polynomials import ExprError, Poly, format_poly, parse_ideal, to_singular
 from .render import render_script
 from .results import (Component, Field, IntersectionMultiplicity, Mode, Report,
@@ -145,7 +145,7 @@ def decompose(a: Analysis) -> Analysis:
     rest may then be unknown) and the timeout goes on to stop the pipeline."""
     try:
         return _decompose(a)
-    except SingularTimeout as e:
+    except ResourceLimit as e:
         a.note_values(e.values)
         a.timings[e.step] = e.seconds
         if e.values.get("modes.count"):
@@ -354,7 +354,7 @@ def find_points(a: Analysis) -> Analysis:
         v = a.run("points.sing.j2", "points",
                   primes=[_ideal_text(a, o.prime) for o in a.orbits], sections=sections,
                   mode_sections=[], candidates=_ideal_text(a, _candidates(n)))
-    except SingularTimeout:
+    except ResourceLimit:
         if a.singular_set:
             a.not_computed.append("generic points of the positive-dimensional parts of the "
                                   "singular set and the local analysis there")
@@ -927,7 +927,7 @@ def certify_real_points(a: Analysis) -> Analysis:
         v = a.run("realpoints.sing.j2", "realpoints", timeout=min(a.options.timeout,
                                                                     REAL_POINTS_SECONDS),
                   modes=modes, candidates=_ideal_text(a, _candidates(n)))
-    except SingularTimeout as e:
+    except ResourceLimit as e:
         a.note_values(e.values)
         a.timings[e.step] = e.seconds
         v = e.values
@@ -974,8 +974,8 @@ def analyze(mechanism: Mechanism, options: Options) -> Report:
         start = time.perf_counter()
         try:
             a = stage(a)
-        except SingularTimeout as e:
-            a.status, a.message = "timeout", str(e)
+        except ResourceLimit as e:
+            a.status, a.message = e.status, str(e)
             break
         finally:
             say(f"{STAGE_NAMES[stage.__name__]}: {time.perf_counter() - start:.2f} s")

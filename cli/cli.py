@@ -7,13 +7,16 @@ Errors become one line on stderr and an exit status here, and only here
 from __future__ import annotations
 
 import os
+import re
 import sys
+import time
 from pathlib import Path
 
 import click
 
 from . import __version__
-from .errors import EXIT_INTERNAL, EXIT_OK, EXIT_TIMEOUT, MmodeError, SpecError
+from .errors import (EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, BadOption, MmodeError, SpecError,
+                     SingularNotFound)
 
 
 def _version_message() -> str:
@@ -36,6 +39,13 @@ def cli():
               help="Write every generated Singular script and its raw output here.")
 @click.option("--timeout", type=click.FloatRange(min=0.1), default=300.0, show_default=True,
               help="Time limit in seconds for each Singular run.")
+@click.option("--max-time", type=click.FloatRange(min=0.1), default=None,
+              help="Time limit in seconds for the whole analysis (default: none; each "
+                   "run still has --timeout).  What finished is reported, exit status 4.")
+@click.option("--memory-limit", metavar="SIZE", default=None,
+              help="Address-space limit of each Singular process, e.g. 2G or 512M, or "
+                   "'none' [default: three quarters of the machine's memory, shared by "
+                   "the processes that run at once].")
 @click.option("--singular", "singular_path", metavar="PATH",
               help="The Singular binary (default: $MMODE_SINGULAR, then Singular on PATH).")
 @click.option("--decomposition",
@@ -57,19 +67,20 @@ def cli():
 @click.option("--progress/--no-progress", default=None,
               help="Say on stderr which step runs and how long each took "
                    "[default: when stderr is a terminal].")
-def analyze(spec, output_format, keep_scripts, timeout, singular_path, decomposition,
-            multiplicity, progress):
+def analyze(spec, output_format, keep_scripts, timeout, max_time, memory_limit,
+            singular_path, decomposition, multiplicity, progress):
     """Analyse the mechanism in SPEC (a YAML file): modes, singular points,
     tangent cones and intersection multiplicities.
 
     Exit status: 0 done, 1 internal error, 2 bad input, 3 Singular missing or
-    failed, 4 time limit hit (the partial report is still written)."""
+    failed, 4 a time or memory limit hit (the partial report is still written),
+    128+N killed by signal N (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP)."""
     if progress is None:
         progress = sys.stderr.isatty()
     sys.exit(run_analyze(spec, output_format=output_format, keep_scripts=keep_scripts,
-                         timeout=timeout, singular_path=singular_path,
-                         decomposition=decomposition, multiplicity=multiplicity,
-                         progress=progress))
+                         timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+                         singular_path=singular_path, decomposition=decomposition,
+                         multiplicity=multiplicity, progress=progress))
 
 
 def _progress_line(text: str) -> None:
@@ -78,31 +89,18 @@ def _progress_line(text: str) -> None:
 
 def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
                 singular_path=None, decomposition="auto", out=None,
-                multiplicity="auto", progress=False) -> int:
+                multiplicity="auto", progress=False, max_time=None, memory_limit=None) -> int:
     """What `mmode analyze` does; returns the exit status."""
+    from . import processes
     out = out or sys.stdout
-    warm = None
+    started = time.monotonic()
     try:
-        from .singular import WarmStarts, cpu_count, find_singular
-        singular = find_singular(singular_path)
-        # Singular starts loading its libraries now, while the rest of mmode is imported.
-        warm = singular.warm = WarmStarts(singular, cpu_count())
-        warm.fill_in_background()
-
-        from .analysis import Options, analyze as run
-        from .report import OutputFormat
-        from .spec import load_spec
-
-        mechanism = load_spec(spec)
-        options = Options(singular=singular, algorithm=decomposition,
-                          timeout=timeout, keep_dir=keep_scripts, multiplicity=multiplicity,
-                          progress=_progress_line if progress else None)
-        report = run(mechanism, options)
-        out.write(OutputFormat(output_format).formatter().format(report))
-        if report.status == "timeout":
-            click.echo(f"mmode: {report.message}", err=True)
-            return EXIT_TIMEOUT
-        return EXIT_OK
+        with processes.termination_handlers():
+            return _analyze(spec, out, started, output_format=output_format,
+                            keep_scripts=keep_scripts, timeout=timeout,
+                            singular_path=singular_path, decomposition=decomposition,
+                            multiplicity=multiplicity, progress=progress,
+                            max_time=max_time, memory_limit=memory_limit)
     except SpecError as e:
         for problem in e.problems:
             click.echo(f"mmode: {problem}", err=True)
@@ -113,6 +111,9 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
     except KeyboardInterrupt:
         click.echo("mmode: interrupted", err=True)
         return 130
+    except processes.Terminated as e:
+        click.echo(f"mmode: terminated by {e}", err=True)
+        return 128 + e.signum
     except Exception as e:  # a bug: say so, with where to look
         import traceback
         click.echo(f"mmode: internal error: {type(e).__name__}: {e}\n"
@@ -122,8 +123,91 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
             traceback.print_exc()
         return EXIT_INTERNAL
     finally:
+        processes.kill_all()  # whatever happened, no Singular outlives the analysis
+
+
+def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singular_path,
+             decomposition, multiplicity, progress, max_time, memory_limit) -> int:
+    from .singular import WarmStarts, cpu_count, find_singular
+    from . import processes
+    limit = parse_memory_limit(memory_limit, cpu_count())
+    warm = None
+    try:
+        try:
+            singular = find_singular(singular_path)
+        except SingularNotFound as e:
+            singular, missing = None, e  # a bad spec is said first (exit 2)
+        else:
+            missing = None
+            singular.memory_limit = limit
+            if max_time is not None:
+                singular.deadline = started + max_time
+            # Singular starts loading its libraries now, while the rest of mmode is imported.
+            warm = singular.warm = WarmStarts(singular, cpu_count())
+            warm.fill_in_background()
+
+        from .analysis import Options, analyze as run
+        from .report import OutputFormat
+        from .spec import load_spec
+
+        mechanism = load_spec(spec)
+        if missing is not None:
+            raise missing
+        keep_dir = keep_folder(keep_scripts, mechanism.path)
+        if keep_dir is not None:
+            click.echo(f"mmode: keeping the scripts in {keep_dir}", err=True)
+        options = Options(singular=singular, algorithm=decomposition,
+                          timeout=timeout, keep_dir=keep_dir, multiplicity=multiplicity,
+                          progress=_progress_line if progress else None)
+        report = run(mechanism, options)
+        out.write(OutputFormat(output_format).formatter().format(report))
+        if report.status != "ok":
+            click.echo(f"mmode: {report.message}", err=True)
+            return EXIT_LIMIT
+        return EXIT_OK
+    finally:
         if warm is not None:
             warm.close()
+
+
+_SIZE = re.compile(r"(?i)^\s*(\d+(?:\.\d+)?)\s*([kmgt]?)i?b?\s*$")
+
+
+def parse_memory_limit(text: str | None, processes_at_once: int) -> int | None:
+    """Bytes from '2G', '512M', '1.5g', '1000000' (bytes), 'none'; None: no limit."""
+    from . import processes
+    if text is None:
+        return processes.default_memory_limit(processes_at_once)
+    if text.strip().lower() in ("none", "0", "unlimited"):
+        return None
+    m = _SIZE.match(text)
+    if not m:
+        raise BadOption(f"--memory-limit: {text!r} is not a size (e.g. 2G, 512M, none)")
+    size = int(float(m.group(1)) * 1024 ** " kmgt".index((m.group(2) or " ").lower()))
+    if size < 64 << 20:
+        raise BadOption(f"--memory-limit: {text!r} is below 64M, too little for Singular")
+    return size
+
+
+def keep_folder(keep_scripts, spec_path) -> Path | None:
+    """A folder of this run's own under --keep-scripts DIR: concurrent runs sharing DIR
+    never mix their files.  Its name: the spec's stem, the time, the process id."""
+    if keep_scripts is None:
+        return None
+    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", Path(str(spec_path)).stem)[:60] or "spec"
+    run_id = f"{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
+    folder = Path(keep_scripts) / f"{stem}-{run_id}"
+    for suffix in [""] + [f"-{k}" for k in range(2, 100)]:
+        candidate = folder.with_name(folder.name + suffix)
+        try:
+            candidate.mkdir(parents=True)
+            return candidate
+        except FileExistsError:
+            continue  # the same spec twice in one second in this process
+        except OSError as e:
+            raise BadOption(f"--keep-scripts {keep_scripts}: cannot create a folder there "
+                            f"({e.strerror or e})") from None
+    raise BadOption(f"--keep-scripts: cannot create a folder of its own in {keep_scripts}")
 
 
 @cli.command()

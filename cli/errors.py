@@ -11,7 +11,11 @@ Exit statuses (documented in the README):
 1      internal error (a bug in mmode: please report it)
 2      bad input: the spec file or the command line
 3      Singular is missing, or a Singular run failed
-4      a Singular run hit the time limit (``--timeout``); partial results kept
+4      a limit stopped a Singular run: time (``--timeout``, ``--max-time``) or
+       memory (``--memory-limit``); partial results kept, the report's status
+       says which (``timeout``, ``out-of-memory``)
+128+N  killed by signal N (130 Ctrl-C, 129 SIGHUP, 143 SIGTERM): no Singular is
+       left running; kept scripts stay
 =====  =====================================================================
 """
 
@@ -21,7 +25,8 @@ EXIT_OK = 0
 EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
 EXIT_SINGULAR = 3
-EXIT_TIMEOUT = 4
+EXIT_LIMIT = 4
+EXIT_TIMEOUT = EXIT_LIMIT  # the name older code and tests use
 
 
 class MmodeError(Exception):
@@ -73,23 +78,67 @@ class SingularFailed(MmodeError):
     exit_code = EXIT_SINGULAR
 
     def __init__(self, step: str, reason: str, *, argv=(), returncode=None,
-                 stdout: str = "", stderr: str = "", script_line: str | None = None):
+                 stdout: str = "", stderr: str = "", script_line: str | None = None,
+                 binary: str = ""):
         self.step, self.reason = step, reason
         self.argv, self.returncode = list(argv), returncode
         self.stdout, self.stderr, self.script_line = stdout, stderr, script_line
-        text = f"Singular failed in step '{step}': {reason}"
+        self.binary = binary
+        who = f"Singular ({binary})" if binary else "Singular"
+        text = f"{who} failed in step '{step}': {reason}"
         if script_line:
             text += f" (script line: {script_line})"
         super().__init__(text)
 
 
-class SingularTimeout(MmodeError):
-    """Raised when a Singular run exceeds ``--timeout``; its process group was killed."""
+class ResourceLimit(MmodeError):
+    """A Singular run stopped by a limit of mmode's; its process group was killed.
 
-    exit_code = EXIT_TIMEOUT
+    The pipeline keeps what earlier steps found and the results the run printed
+    before it stopped (``values``); ``status`` is the report's status.
+    """
 
-    def __init__(self, step: str, seconds: float, values: dict | None = None):
-        self.step, self.seconds = step, seconds
-        self.values = values or {}  # the results the run printed before it was killed
-        super().__init__(f"Singular step '{step}' hit the time limit of {seconds:g} s "
-                         "(raise it with --timeout)")
+    exit_code = EXIT_LIMIT
+    status = "limit"
+
+    def __init__(self, step: str, values: dict | None, text: str):
+        self.step = step
+        self.values = values or {}
+        super().__init__(text)
+
+
+class SingularTimeout(ResourceLimit):
+    """Raised when a Singular run exceeds ``--timeout``, or the whole analysis
+    ``--max-time`` (``whole_run``)."""
+
+    status = "timeout"
+
+    def __init__(self, step: str, seconds: float, values: dict | None = None, *,
+                 whole_run: bool = False):
+        self.seconds, self.whole_run = seconds, whole_run
+        if whole_run:
+            text = (f"the analysis hit its time limit (--max-time) in step '{step}'")
+        else:
+            text = (f"Singular step '{step}' hit the time limit of {seconds:g} s "
+                    "(raise it with --timeout)")
+        super().__init__(step, values, text)
+
+
+class SingularOutOfMemory(ResourceLimit):
+    """Raised when a Singular run exceeds its address-space limit (``--memory-limit``)."""
+
+    status = "out-of-memory"
+
+    def __init__(self, step: str, limit: int | None, values: dict | None = None):
+        self.limit = limit
+        self.seconds = 0.0
+        size = f" of {limit / (1 << 20):.0f} MiB" if limit else ""
+        super().__init__(step, values, f"Singular step '{step}' ran out of memory: it hit the "
+                                       f"limit{size} (raise it with --memory-limit)")
+
+
+class BadOption(MmodeError):
+    """Raised when a command-line option cannot be used (a --keep-scripts folder that
+    cannot be created, say)."""
+
+    exit_code = EXIT_BAD_INPUT

@@ -20,7 +20,9 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import SingularFailed, SingularNotFound, SingularTimeout
+from . import processes
+from .errors import (ResourceLimit, SingularFailed, SingularNotFound, SingularOutOfMemory,
+                     SingularTimeout)
 
 BEGIN = "@@MMODE_BEGIN@@"
 OK = "@@MMODE_OK@@"
@@ -40,11 +42,15 @@ _BENIGN_WARNINGS = ("// ** running in restricted mode",)
 @dataclass
 class Singular:
     """A Singular binary that has been found; ``version`` is filled by the first run.
-    ``warm``: processes started ahead of need (see :class:`WarmStarts`), or None."""
+    ``warm``: processes started ahead of need (see :class:`WarmStarts`), or None.
+    ``memory_limit``: bytes of address space for each process (None: no limit);
+    ``deadline``: a time.monotonic() after which no run may go on (``--max-time``)."""
 
     path: str
     version: str = ""
     warm: WarmStarts | None = field(default=None, repr=False, compare=False)
+    memory_limit: int | None = None
+    deadline: float | None = None
 
 
 def _argv(singular: Singular, seed: int, script_name: str | None) -> list[str]:
@@ -86,7 +92,7 @@ class WarmStarts:
                     if keep:
                         self.idle.append(proc)
                 if proc is not None and not keep:  # closed meanwhile
-                    _kill_group(proc)
+                    processes.kill_group(proc)
                     proc.communicate()
                 with self.lock:  # only now: close() waits for this
                     self.starting -= 1
@@ -106,17 +112,19 @@ class WarmStarts:
 
     def _spawn(self) -> subprocess.Popen | None:
         try:
-            proc = subprocess.Popen(
-                _argv(self.singular, 1, None), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+            # No CPU limit yet: take() sets the run's when a script arrives.
+            proc = processes.start(
+                _argv(self.singular, 1, None), memory_limit=self.singular.memory_limit,
+                cpu_seconds=None, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                 stderr=subprocess.PIPE, cwd=self.home.name, env=_environment(self.home.name),
-                text=True, start_new_session=True)
+                text=True)
         except (OSError, ValueError):
             return None  # the cold start reports what is wrong
         try:
             proc.stdin.write(PRELUDE)
             proc.stdin.flush()
         except BaseException as e:  # it died at once, or Ctrl-C: not used, not left
-            _kill_group(proc)
+            processes.kill_group(proc)
             proc.communicate()
             if isinstance(e, (OSError, ValueError)):
                 return None
@@ -132,6 +140,7 @@ class WarmStarts:
                 proc = self.idle.pop(0)
                 if proc.poll() is None:
                     return proc
+                processes.forget(proc)
                 proc.communicate()
         return None
 
@@ -141,7 +150,7 @@ class WarmStarts:
             self.closed = True
             idle, self.idle = self.idle, []
         for proc in idle:
-            _kill_group(proc)
+            processes.kill_group(proc)
             proc.communicate()
         with self.lock:
             while self.starting:
@@ -158,8 +167,10 @@ def cpu_count() -> int:
 
 
 def _environment(home: str) -> dict[str, str]:
-    # A minimal environment: SINGULARPATH and friends could swap libraries.
-    return {"PATH": os.defpath, "HOME": home, "LANG": "C.UTF-8"}
+    # A minimal environment: SINGULARPATH and friends could swap libraries.  MMODE_PARENT
+    # lets a person (and the tests) tell which mmode a Singular belongs to.
+    return {"PATH": os.defpath, "HOME": home, "LANG": "C.UTF-8",
+            "MMODE_PARENT": str(os.getpid())}
 
 
 def find_singular(explicit: str | None = None) -> Singular:
@@ -224,9 +235,15 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
                  cancel: threading.Event | None = None) -> RunResult:
     """Run one generated script and return its marked results.
 
-    Raises SingularTimeout (process group killed) or SingularFailed; with
-    ``cancel`` set from another thread, kills the run and raises Cancelled.
+    Raises SingularTimeout (process group killed), SingularOutOfMemory or
+    SingularFailed; with ``cancel`` set from another thread, kills the run and
+    raises Cancelled.  ``singular.deadline`` (``--max-time``) shortens ``timeout``.
     """
+    limit = timeout
+    if singular.deadline is not None:
+        timeout = min(timeout, singular.deadline - time.monotonic())
+        if timeout <= 0:
+            raise SingularTimeout(step, 0.0, {}, whole_run=True)
     with tempfile.TemporaryDirectory(prefix="mmode-") as workdir:
         folder = Path(keep_dir) if keep_dir else Path(workdir)
         folder.mkdir(parents=True, exist_ok=True)
@@ -239,28 +256,31 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
             proc = singular.warm.take()
         start = time.monotonic()
         if proc is not None:
+            processes.set_limits(proc, memory_limit=None, cpu_seconds=timeout)
             _feed(proc, script[len(PRELUDE):])
         if proc is None:
             try:
-                proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                                        stderr=subprocess.PIPE, cwd=folder,
-                                        env=_environment(workdir), text=True,
-                                        start_new_session=True)
+                proc = processes.start(argv, memory_limit=singular.memory_limit,
+                                       cpu_seconds=timeout, stdin=subprocess.DEVNULL,
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                       cwd=folder, env=_environment(workdir), text=True)
             except OSError as e:
                 raise SingularNotFound(f"cannot start {singular.path}: {e.strerror}") from None
         cancelled = _stop_on(cancel, proc)
         try:
             stdout, stderr = proc.communicate(timeout=max(0.0, start + timeout - time.monotonic()))
         except subprocess.TimeoutExpired:
-            _kill_group(proc)
+            processes.kill_group(proc)
             stdout, stderr = proc.communicate()
             _keep_output(folder, step, stdout, stderr, keep_dir)
-            raise SingularTimeout(step, timeout, _partial_values(stdout)) from None
+            raise SingularTimeout(step, timeout, _partial_values(stdout),
+                                  whole_run=timeout < limit) from None
         except BaseException:
-            _kill_group(proc)
+            processes.kill_group(proc)
             proc.communicate()
             raise
         finally:
+            processes.forget(proc)
             if singular.warm is not None:  # a core is free again: start the next one
                 try:
                     singular.warm.fill_in_background()
@@ -272,7 +292,17 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
             _keep_output(folder, step, stdout, stderr, keep_dir)
             raise Cancelled(step)
         _keep_output(folder, step, stdout, stderr, keep_dir)
-    return _parse_output(step, argv, proc.returncode, stdout, stderr, seconds, script)
+    if _out_of_memory(proc.returncode, stdout, stderr):
+        raise SingularOutOfMemory(step, singular.memory_limit, _partial_values(stdout))
+    if proc.returncode == -signal.SIGXCPU:  # the backstop fired before the wall clock
+        raise SingularTimeout(step, timeout, _partial_values(stdout))
+    return _parse_output(step, argv, proc.returncode, stdout, stderr, seconds, script,
+                         singular.path)
+
+
+def _out_of_memory(returncode: int, stdout: str, stderr: str) -> bool:
+    # Singular exits 14 with "no more memory" when the address-space limit is hit.
+    return returncode == 14 and "no more memory" in stderr + stdout
 
 
 def _stop_on(cancel: threading.Event | None, proc: subprocess.Popen) -> threading.Event:
@@ -287,7 +317,7 @@ def _stop_on(cancel: threading.Event | None, proc: subprocess.Popen) -> threadin
         cancel.wait()
         if proc.poll() is None:
             stopped.set()
-            _kill_group(proc)
+            processes.kill_group(proc)
 
     threading.Thread(target=watch, daemon=True).start()
     return stopped
@@ -348,7 +378,7 @@ def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
             return label, result
     errors = [r for r in outcome.values() if not isinstance(r, Cancelled)]
     # Of runs that all timed out, the one that got furthest has the partial results.
-    timeouts = sorted((e for e in errors if isinstance(e, SingularTimeout)),
+    timeouts = sorted((e for e in errors if isinstance(e, ResourceLimit)),
                       key=lambda e: len(e.values), reverse=True)
     raise (timeouts or errors)[0]
 
@@ -368,24 +398,6 @@ def _line_of(script: str, where: str, line: int, text: str) -> int:
     return min(matches, key=lambda k: abs(k - line)) if matches else line
 
 
-def _kill_group(proc: subprocess.Popen) -> None:
-    """SIGTERM to the process group, then SIGKILL: forked helpers die too."""
-    for sig, grace in ((signal.SIGTERM, 1.0), (signal.SIGKILL, None)):
-        try:
-            os.killpg(proc.pid, sig)
-        except ProcessLookupError:
-            return
-        if grace is None:
-            break
-        try:
-            proc.wait(timeout=grace)
-        except subprocess.TimeoutExpired:
-            continue
-        # The leader is gone; children in its group may not be.
-    try:
-        os.killpg(proc.pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
 
 
 def _keep_output(folder: Path, step: str, stdout: str, stderr: str, keep: Path | None):
@@ -409,7 +421,7 @@ def _partial_values(stdout: str) -> dict[str, str]:
 
 
 def _parse_output(step, argv, returncode, stdout, stderr, seconds,
-                  script: str = "") -> RunResult:
+                  script: str = "", binary: str = "") -> RunResult:
     errors = _ERROR_LINE.findall(stderr) + _ERROR_LINE.findall(stdout)
     failed_at = _FAILED_AT.search(stderr + stdout)
     script_line = None
@@ -419,7 +431,7 @@ def _parse_output(step, argv, returncode, stdout, stderr, seconds,
 
     def fail(reason):
         return SingularFailed(step, reason, argv=argv, returncode=returncode, stdout=stdout,
-                              stderr=stderr, script_line=script_line)
+                              stderr=stderr, script_line=script_line, binary=binary)
 
     if errors:
         raise fail(errors[0].strip())

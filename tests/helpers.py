@@ -23,3 +23,9 @@ def _analyze(spec, partial_ok, options):
 
 
 _cached = lru_cache(maxsize=None)(_analyze)
+
+
+def run_folder(keep):
+    """The one folder a run made under --keep-scripts DIR (each run has its own)."""
+    (folder,) = [p for p in keep.iterdir() if p.is_dir()]
+    return folder

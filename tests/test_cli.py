@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from conftest import FIXTURES, ROOT
-from helpers import analyze_json
+from helpers import analyze_json, run_folder
 from mmode.cli import run_analyze
 
 FOUR_BAR = ROOT / "mechanisms" / "four-bar-equal-links.yaml"
@@ -53,6 +53,7 @@ def test_markdown_report():
 def test_kept_scripts_rerun_by_hand_give_the_same_numbers(tmp_path):
     keep = tmp_path / "scripts"
     analyze_json(FOUR_BAR, keep_scripts=keep)
+    keep = run_folder(keep)
     scripts = sorted(keep.glob("*.sing"))
     assert [s.name for s in scripts][:3] == ["01-decompose-minAssChar.sing",
                                              "01-decompose-minAssGTZ.sing", "02-points.sing"]
@@ -95,7 +96,7 @@ def test_free_text_never_enters_a_script(tmp_path):
                     'description: "quit;"\nvariables: [x, y]\nequations: [x^2 + y^2 - 1]\n')
     keep = tmp_path / "scripts"
     analyze_json(spec, keep_scripts=keep)
-    for script in keep.glob("*.sing"):
+    for script in run_folder(keep).glob("*.sing"):
         text = script.read_text()
         assert "system(" not in text.replace('system("version")', "") and "quit;\"" not in text
 

@@ -1,0 +1,217 @@
+"""Starting and stopping Singular processes so that none outlives mmode.
+
+Three walls, from the first to the last resort:
+
+- every process mmode starts is registered here, and :func:`kill_all` kills every
+  registered process group; the CLI calls it when it ends, however it ends short
+  of SIGKILL (normal exit, an error, Ctrl-C, SIGTERM, SIGHUP);
+- on Linux each process is started through ``setpriv --pdeathsig KILL``, so the
+  kernel kills it when mmode dies, SIGKILL included.  The kernel ties that signal
+  to the *thread* that forked, so every process is started from one long-lived
+  thread (:class:`_Spawner`), never from a worker thread that ends;
+- each process has an address-space limit (``--memory-limit``) and a CPU-time
+  limit a little above its run's time limit, so even a process that escaped the
+  other two stops by itself.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import queue
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+
+try:
+    import resource
+except ImportError:  # not on Windows; mmode needs POSIX anyway
+    resource = None
+
+CPU_SLACK_SECONDS = 10  # CPU time granted beyond a run's wall-clock limit
+
+
+def memory_total() -> int | None:
+    """Physical memory in bytes, where the system says."""
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def default_memory_limit(processes: int) -> int | None:
+    """Three quarters of the machine's memory, shared by the Singular processes that
+    may run at once (two racing, or one per core for the points)."""
+    total = memory_total()
+    if not total:
+        return None
+    return max(256 << 20, total * 3 // 4 // max(2, processes))
+
+
+class _Spawner:
+    """One daemon thread that starts every process (see the module docstring)."""
+
+    def __init__(self):
+        self.requests: queue.Queue = queue.Queue()
+        self.thread: threading.Thread | None = None
+        self.lock = threading.Lock()
+        self.pdeathsig_prefix: list[str] | None = None
+
+    def popen(self, argv: list[str], **kwargs) -> subprocess.Popen:
+        with self.lock:
+            if self.thread is None or not self.thread.is_alive():
+                self.thread = threading.Thread(target=self._serve, name="mmode-spawner",
+                                               daemon=True)
+                self.thread.start()
+        done = threading.Event()
+        slot: list = []
+        self.requests.put((argv, kwargs, slot, done))
+        done.wait()
+        result = slot[0]
+        if isinstance(result, BaseException):
+            raise result
+        return result
+
+    def _serve(self) -> None:
+        while True:
+            argv, kwargs, slot, done = self.requests.get()
+            try:
+                proc = subprocess.Popen(self._prefix() + argv, **kwargs)
+                register(proc)
+                slot.append(proc)
+            except BaseException as e:  # noqa: BLE001 - handed to the caller
+                slot.append(e)
+            done.set()
+
+    def _prefix(self) -> list[str]:
+        if self.pdeathsig_prefix is None:
+            self.pdeathsig_prefix = _probe_setpriv()
+        return self.pdeathsig_prefix
+
+
+def _probe_setpriv() -> list[str]:
+    """``setpriv --pdeathsig KILL --`` where util-linux has it (2.33 and later)."""
+    if not sys.platform.startswith("linux"):
+        return []
+    setpriv = shutil.which("setpriv", path=os.defpath + os.pathsep + "/usr/bin:/bin")
+    if not setpriv:
+        return []
+    prefix = [setpriv, "--pdeathsig", "KILL", "--"]
+    try:
+        ok = subprocess.run(prefix + ["true"], stdin=subprocess.DEVNULL,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            timeout=5).returncode == 0
+    except (OSError, subprocess.SubprocessError):
+        ok = False
+    return prefix if ok else []
+
+
+_SPAWNER = _Spawner()
+_LIVE: set[subprocess.Popen] = set()
+_LIVE_LOCK = threading.Lock()
+
+
+def register(proc: subprocess.Popen) -> None:
+    with _LIVE_LOCK:
+        _LIVE.add(proc)
+
+
+def forget(proc: subprocess.Popen) -> None:
+    with _LIVE_LOCK:
+        _LIVE.discard(proc)
+
+
+def start(argv: list[str], *, memory_limit: int | None, cpu_seconds: float | None,
+          **kwargs) -> subprocess.Popen:
+    """Start argv in a session of its own, tied to mmode's life, with its limits."""
+    proc = _SPAWNER.popen(argv, start_new_session=True, **kwargs)
+    set_limits(proc, memory_limit=memory_limit, cpu_seconds=cpu_seconds)
+    return proc
+
+
+def set_limits(proc: subprocess.Popen, *, memory_limit: int | None,
+               cpu_seconds: float | None) -> None:
+    """Address-space and CPU-time limits of a running process (Linux's prlimit)."""
+    if resource is None or not hasattr(resource, "prlimit"):
+        return
+    try:
+        if memory_limit:
+            resource.prlimit(proc.pid, resource.RLIMIT_AS, (memory_limit, memory_limit))
+        if cpu_seconds:
+            soft = math.ceil(cpu_seconds) + CPU_SLACK_SECONDS
+            resource.prlimit(proc.pid, resource.RLIMIT_CPU, (soft, soft + 5))
+    except (ProcessLookupError, PermissionError, ValueError, OSError):
+        pass  # it has exited already, or the system refuses: the other walls stand
+
+
+def kill_group(proc: subprocess.Popen, grace: float = 1.0) -> None:
+    """SIGTERM to the process group, then SIGKILL: forked helpers die too."""
+    try:
+        os.killpg(proc.pid, signal.SIGTERM)
+    except ProcessLookupError:
+        forget(proc)
+        return
+    if grace:
+        try:
+            proc.wait(timeout=grace)
+        except subprocess.TimeoutExpired:
+            pass
+    # The leader may be gone while children in its group are not.
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    forget(proc)
+
+
+def kill_all() -> None:
+    """SIGKILL every process group mmode started and has not seen end."""
+    with _LIVE_LOCK:
+        live = list(_LIVE)
+        _LIVE.clear()
+    for proc in live:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+    for proc in live:
+        try:
+            proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            pass
+
+
+class Terminated(BaseException):
+    """SIGTERM or SIGHUP arrived: unwinds like KeyboardInterrupt, so the same
+    cleanup runs; the CLI exits with 128 + the signal's number."""
+
+    def __init__(self, signum: int):
+        self.signum = signum
+        super().__init__(signal.Signals(signum).name)
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated(signum)
+
+
+class termination_handlers:
+    """While active (main thread only), SIGTERM and SIGHUP raise :class:`Terminated`."""
+
+    SIGNALS = tuple(getattr(signal, name) for name in ("SIGTERM", "SIGHUP")
+                    if hasattr(signal, name))
+
+    def __enter__(self):
+        self.previous = {}
+        if threading.current_thread() is threading.main_thread():
+            for sig in self.SIGNALS:
+                if signal.getsignal(sig) is signal.SIG_IGN:
+                    continue  # nohup and friends asked for it to be ignored
+                self.previous[sig] = signal.signal(sig, _raise_terminated)
+        return self
+
+    def __exit__(self, *exc):
+        for sig, handler in self.previous.items():
+            signal.signal(sig, handler)
+        return False

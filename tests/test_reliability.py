@@ -1,0 +1,180 @@
+"""Whatever stops mmode stops its Singular; limits of time and memory; clean errors
+for bad options.  Real Singular wherever a Singular process is involved."""
+
+import os
+import signal
+import stat
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+
+from conftest import FIXTURES, ROOT
+from mmode.cli import run_analyze
+from mmode.polynomials import to_singular
+from mmode.spec import load_spec
+
+SLOW = FIXTURES / "slow-dense-system.yaml"
+HUNGRY = FIXTURES / "memory-hungry-system.yaml"
+FOUR_BAR = ROOT / "mechanisms" / "four-bar-equal-links.yaml"
+SLIDER_CRANK = ROOT / "mechanisms" / "slider-crank-two-circles.yaml"
+
+
+def singulars_of(parent: int) -> list[int]:
+    """Live processes started by the mmode process ``parent`` (they carry
+    MMODE_PARENT=<pid> in their environment)."""
+    tag = f"MMODE_PARENT={parent}".encode()
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                environ = f.read().split(b"\0")
+            with open(f"/proc/{pid}/stat", "rb") as f:
+                state = f.read().rsplit(b")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if tag in environ and state != b"Z":
+            found.append(int(pid))
+    return found
+
+
+def _start_mmode(*args):
+    # SIGINT must reach mmode's Python as KeyboardInterrupt even when pytest itself runs
+    # in the background (a background job inherits SIGINT as ignored).
+    return subprocess.Popen(
+        [sys.executable, "-m", "mmode", "analyze", *map(str, args)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+
+
+def _wait_for(condition, seconds=20.0):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        if condition():
+            return True
+        time.sleep(0.05)
+    return False
+
+
+@pytest.mark.singular
+@pytest.mark.parametrize("sig, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143),
+                                         (signal.SIGHUP, 129), (signal.SIGKILL, -9)])
+def test_a_stopped_mmode_leaves_no_singular(sig, status):
+    proc = _start_mmode(SLOW, "--timeout", "120", "--format", "json")
+    try:
+        # the two racing decompositions are computing
+        assert _wait_for(lambda: len(singulars_of(proc.pid)) >= 2), "no Singular started"
+        time.sleep(1.0)
+        os.kill(proc.pid, sig)
+        out, err = proc.communicate(timeout=30)
+        assert proc.returncode == status
+        if sig != signal.SIGKILL:
+            name = {signal.SIGINT: "interrupted"}.get(sig, f"terminated by {sig.name}")
+            assert err == f"mmode: {name}\n"
+        time.sleep(2.0)
+        assert singulars_of(proc.pid) == []
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+
+
+@pytest.mark.singular
+def test_the_whole_analysis_is_bounded_by_max_time(capsys):
+    start = time.monotonic()
+    status = run_analyze(SLOW, output_format="json", timeout=100, max_time=3)
+    elapsed = time.monotonic() - start
+    captured = capsys.readouterr()
+    assert status == 4
+    assert elapsed < 3 + 5
+    assert captured.err == ("mmode: the analysis hit its time limit (--max-time) in step "
+                            "'01-decompose-minAssChar'\n") or captured.err == (
+        "mmode: the analysis hit its time limit (--max-time) in step "
+        "'01-decompose-minAssGTZ'\n")
+    assert '"status": "timeout"' in captured.out
+
+
+@pytest.mark.singular
+def test_a_run_out_of_memory_is_reported_with_what_finished(capsys):
+    status = run_analyze(HUNGRY, output_format="json", timeout=120, memory_limit="64M")
+    captured = capsys.readouterr()
+    assert status == 4
+    assert captured.err.startswith("mmode: Singular step '01-decompose-minAss")
+    assert captured.err.endswith("' ran out of memory: it hit the limit of 64 MiB "
+                                 "(raise it with --memory-limit)\n")
+    assert '"status": "out-of-memory"' in captured.out
+    assert '"the motion modes"' in captured.out  # in not_computed
+
+
+@pytest.mark.parametrize("text, message", [
+    ("lots", "mmode: --memory-limit: 'lots' is not a size (e.g. 2G, 512M, none)\n"),
+    ("1M", "mmode: --memory-limit: '1M' is below 64M, too little for Singular\n"),
+])
+def test_a_bad_memory_limit_is_bad_input(text, message, capsys):
+    assert run_analyze(FOUR_BAR, memory_limit=text) == 2
+    assert capsys.readouterr().err == message
+
+
+def test_keep_scripts_where_no_folder_can_be_made_is_bad_input(capsys, tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    status = run_analyze(FOUR_BAR, keep_scripts=blocker / "sub")
+    assert status == 2
+    assert capsys.readouterr().err == (f"mmode: --keep-scripts {blocker / 'sub'}: cannot "
+                                       "create a folder there (Not a directory)\n")
+
+
+def test_a_bad_spec_is_said_first_where_singular_is_missing(capsys, tmp_path, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))  # no Singular here
+    monkeypatch.delenv("MMODE_SINGULAR", raising=False)
+    status = run_analyze(FIXTURES / "undefined-symbol.yaml")
+    assert status == 2
+    assert "undefined symbol" in capsys.readouterr().err
+
+
+def test_a_broken_singular_is_named(capsys, tmp_path):
+    broken = tmp_path / "Singular"
+    broken.write_text("#!/bin/sh\necho 'this is no Singular'\nexit 1\n")
+    broken.chmod(broken.stat().st_mode | stat.S_IEXEC)
+    status = run_analyze(FOUR_BAR, singular_path=str(broken))
+    assert status == 3
+    err = capsys.readouterr().err
+    assert err.startswith(f"mmode: Singular ({broken}) failed in step '01-decompose")
+    assert err.count("\n") == 1
+
+
+@pytest.mark.singular
+def test_concurrent_runs_sharing_keep_scripts_do_not_mix(tmp_path):
+    keep = tmp_path / "kept"
+    specs = [FOUR_BAR, SLIDER_CRANK, FOUR_BAR, SLIDER_CRANK]
+
+    def run(spec):
+        return subprocess.run([sys.executable, "-m", "mmode", "analyze", str(spec),
+                               "--format", "json", "--keep-scripts", str(keep)],
+                              capture_output=True, text=True, timeout=300)
+
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(run, specs))
+    assert [r.returncode for r in results] == [0, 0, 0, 0]
+    folders = sorted(keep.iterdir())
+    assert len(folders) == 4
+    for spec, r in zip(specs, results):
+        line = r.stderr.splitlines()[0]
+        assert line.startswith(f"mmode: keeping the scripts in {keep}/{spec.stem}-")
+    for folder in folders:
+        scripts = sorted(folder.glob("*.sing"))
+        outputs = sorted(folder.glob("*.out"))
+        assert scripts and [s.stem for s in scripts] == [o.stem for o in outputs]
+        for script in scripts:  # each file is the step it is named after
+            assert f"step '{script.stem}'" in script.read_text()
+        # and the folder's decomposition is of its own mechanism's equations
+        mechanism = load_spec(SLIDER_CRANK if folder.name.startswith("slider") else FOUR_BAR)
+        names = [f"v{k + 1}" for k in range(len(mechanism.variables))]
+        equations = ",".join(to_singular(p, names) for p in mechanism.equations).replace(" ", "")
+        decompositions = [s for s in scripts if "-decompose" in s.name]
+        assert decompositions and all(equations in s.read_text().replace(" ", "")
+                                      for s in decompositions)
