@@ -3,9 +3,65 @@
 from __future__ import annotations
 
 import json
+import re
 from enum import Enum
 
 from .results import Report
+
+
+def printable(text: str, multiline: bool = False) -> str:
+    """``text`` with every character Python's repr() would escape shown as an escape.
+
+    That is C0 and C1 controls, DEL, format characters (bidi overrides and isolates,
+    zero-width joiners, BOM, ...), surrogates, private-use and unassigned code points
+    and every separator but the ASCII space: none of them can then drive a terminal
+    (ESC sequences, window titles) or disguise text (bidi reordering, invisible
+    characters). With ``multiline`` the newlines stay (trailing ones are dropped);
+    otherwise a newline is shown as ``\\n`` so that the text stays on one line.
+    Backslashes are not doubled, so a typed ``\\x1b`` looks the same as an escaped
+    ESC; the JSON report carries the exact text.
+    """
+    if multiline:
+        text = text.rstrip("\n")
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() or (multiline and c == "\n") else _escape(c)
+                   for c in text)
+
+
+def _escape(char: str) -> str:
+    code = ord(char)
+    named = {"\n": "\\n", "\t": "\\t", "\r": "\\r"}.get(char)
+    if named:
+        return named
+    return (f"\\x{code:02x}" if code <= 0xFF else
+            f"\\u{code:04x}" if code <= 0xFFFF else f"\\U{code:08x}")
+
+
+# Markdown: user text must not open HTML or comments (<), entities (&#x202e; would
+# render the character escaped above), code spans, links or images ([), table cells
+# (|); backslashes are doubled so that none of these escapes can be undone.
+_MD_INLINE = re.compile(r"([\\`<&|\[])")
+# ... nor, at the start of a line, a heading, quote, list item, thematic break, setext
+# underline or fence (the match's last character is escaped); nor, at the end of a
+# line, a heading's closing #s.
+_MD_BLOCK_START = re.compile(r"[#>+*=_~-]|\d+[.)]")
+
+
+def markdown_text(text: str, multiline: bool = False) -> str:
+    """``printable(text)`` escaped so that it cannot change the Markdown structure
+    around it; the first line is taken to follow a label on the same line."""
+    lines = _MD_INLINE.sub(r"\\\1", printable(text, multiline)).split("\n")
+    for k, line in enumerate(lines):
+        if k:  # leading spaces would make an indented code block after a blank line
+            line = line.lstrip(" ")
+            start = _MD_BLOCK_START.match(line)
+            if start:
+                line = line[:start.end() - 1] + "\\" + line[start.end() - 1:]
+        if line.endswith("#"):
+            line = line[:-1] + "\\#"
+        lines[k] = line
+    return "\n".join(lines)
 
 
 REAL_NOTES = {
@@ -27,7 +83,10 @@ class Formatter:
 
 class JsonFormatter(Formatter):
     def format(self, report: Report) -> str:
-        return json.dumps(report.to_json(), indent=2) + "\n"
+        # ensure_ascii escapes every character outside printable ASCII (C0, DEL, C1,
+        # bidi, zero-width, lone surrogates) as \uXXXX: the output cannot drive a
+        # terminal, and the values stay the user's exact text once parsed.
+        return json.dumps(report.to_json(), indent=2, ensure_ascii=True) + "\n"
 
 
 def _verdict(im) -> str:
@@ -69,11 +128,22 @@ class _TextFormatter(Formatter):
     def table(self, header, rows) -> list[str]:
         raise NotImplementedError
 
+    def text(self, text: str, multiline: bool = False) -> str:
+        """Text that does not come from mmode, made safe to print in this format."""
+        return printable(text, multiline)
+
+    def paragraph(self, label: str, text: str) -> list[str]:
+        """``label: text``, the text's further lines indented under it."""
+        first, *more = self.text(text, multiline=True).split("\n")
+        return [f"{label}: {first}"] + [f"  {line}" if line else "" for line in more]
+
     def format(self, report: Report) -> str:
-        out = [self.heading.format(f"mmode: {report.mechanism['name']}")]
-        if report.mechanism.get("source"):
-            out.append(f"Source: {report.mechanism['source']}")
-        out.append(f"Variables: {', '.join(report.variables)}")
+        mechanism = report.mechanism
+        out = [self.heading.format(f"mmode: {self.text(mechanism['name'])}")]
+        for key in ("source", "description"):  # build_report gives no description today
+            if mechanism.get(key):
+                out += self.paragraph(key.capitalize(), mechanism[key])
+        out.append(f"Variables: {self.text(', '.join(report.variables))}")
         ideal = report.ideal
         if ideal.get("empty"):
             out += ["", "The constraint ideal is the unit ideal: the c-space is empty."]
@@ -192,13 +262,15 @@ class _TextFormatter(Formatter):
 
     def footer(self, report: Report) -> list[str]:
         runs = report.timings["runs"]
-        lines = ["", f"Singular {report.singular['version']} ({report.singular['path']}); "
+        # The path comes from --singular, $MMODE_SINGULAR or PATH: the user's text too.
+        lines = ["", f"Singular {self.text(report.singular['version'])} "
+                     f"({self.text(report.singular['path'])}); "
                      f"{len(runs)} runs, {sum(runs.values()):.2f} s in Singular"]
         if report.status != "ok":
-            lines.append(f"INCOMPLETE: {report.message}")
+            lines.append(f"INCOMPLETE: {self.text(report.message or '')}")
         if report.not_computed:
             lines.append("Not computed (what is not shown here is unknown, not absent): "
-                         + "; ".join(report.not_computed))
+                         + self.text("; ".join(report.not_computed)))
         return lines
 
 
@@ -217,6 +289,9 @@ class MarkdownFormatter(_TextFormatter):
     heading = "# {}"
     subheading = "## {}"
     code = "`{}`"
+
+    def text(self, text: str, multiline: bool = False) -> str:
+        return markdown_text(text, multiline)
 
     def table(self, header, rows) -> list[str]:
         esc = [[str(c).replace("|", "\\|") for c in r] for r in rows]
