@@ -83,8 +83,13 @@ def analyze(spec, output_format, keep_scripts, timeout, max_time, memory_limit,
                          multiplicity=multiplicity, progress=progress))
 
 
-def _progress_line(text: str) -> None:
-    click.echo(f"mmode: {text}", err=True)
+def say(text: str) -> None:
+    """One line on stderr; text from a spec (a key, a path) is escaped there too."""
+    from .report import printable
+    click.echo(f"mmode: {printable(str(text))}", err=True)
+
+
+_progress_line = say
 
 
 def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
@@ -103,20 +108,21 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
                             max_time=max_time, memory_limit=memory_limit)
     except SpecError as e:
         for problem in e.problems:
-            click.echo(f"mmode: {problem}", err=True)
+            say(problem)
         return e.exit_code
     except MmodeError as e:
-        click.echo(f"mmode: {e.message()}", err=True)
+        say(e.message())
         return e.exit_code
     except KeyboardInterrupt:
-        click.echo("mmode: interrupted", err=True)
+        say("interrupted")
         return 130
     except processes.Terminated as e:
-        click.echo(f"mmode: terminated by {e}", err=True)
+        say(f"terminated by {e}")
         return 128 + e.signum
     except Exception as e:  # a bug: say so, with where to look
         import traceback
-        click.echo(f"mmode: internal error: {type(e).__name__}: {e}\n"
+        from .report import printable
+        click.echo(f"mmode: internal error: {type(e).__name__}: {printable(str(e))}\n"
                    "Please report this with the spec and the output of "
                    "'mmode analyze --keep-scripts DIR'.", err=True)
         if "MMODE_DEBUG" in os.environ:
@@ -155,14 +161,14 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
             raise missing
         keep_dir = keep_folder(keep_scripts, mechanism.path)
         if keep_dir is not None:
-            click.echo(f"mmode: keeping the scripts in {keep_dir}", err=True)
+            say(f"keeping the scripts in {keep_dir}")
         options = Options(singular=singular, algorithm=decomposition,
                           timeout=timeout, keep_dir=keep_dir, multiplicity=multiplicity,
                           progress=_progress_line if progress else None)
         report = run(mechanism, options)
         out.write(OutputFormat(output_format).formatter().format(report))
         if report.status != "ok":
-            click.echo(f"mmode: {report.message}", err=True)
+            say(report.message)
             return EXIT_LIMIT
         return EXIT_OK
     finally:

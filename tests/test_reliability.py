@@ -178,3 +178,14 @@ def test_concurrent_runs_sharing_keep_scripts_do_not_mix(tmp_path):
         decompositions = [s for s in scripts if "-decompose" in s.name]
         assert decompositions and all(equations in s.read_text().replace(" ", "")
                                       for s in decompositions)
+
+
+def test_error_lines_escape_what_the_spec_put_in_them(tmp_path, capsys):
+    spec = tmp_path / "spec.yaml"
+    spec.write_text('name: t\nvariables: [x]\nequations: [x]\n"k\\e]0;pwned\\ak\\u202e": 1\n')
+    assert run_analyze(spec) == 2
+    err = capsys.readouterr().err
+    assert "\x1b" not in err and "\u202e" not in err and "\a" not in err
+    assert err == (f"mmode: {spec}:4:1: k\\x1b]0;pwned\\x07k\\u202e: unknown key "
+                   "(known keys: name, description, source, variables, angles, parameters, "
+                   "equations, planar_linkage, expected)\n")
