@@ -21,7 +21,8 @@ from pathlib import Path
 
 from . import __version__
 from . import numberfield as nf
-from .errors import MmodeError, ResourceLimit, SingularFailed, SingularTimeout, SpecError
+from .errors import (MmodeError, ResourceLimit, SingularFailed, SingularTimeout, SpecError,
+                     StepTimeout)
 from .polynomials import ExprError, Poly, format_poly, parse_ideal, to_singular
 from .render import render_script
 from .results import (Component, Field, IntersectionMultiplicity, Mode, Report,
@@ -123,6 +124,13 @@ class Analysis:
         except ExprError as e:
             raise SingularFailed("parse", f"unreadable polynomial in Singular's output: {e}") \
                 from None
+
+    def deadline(self, seconds: float) -> float:
+        """When Python work begun now must stop: ``seconds`` from now, or the whole
+        analysis' --max-time if that comes first."""
+        end = time.monotonic() + seconds
+        limit = self.options.singular.deadline
+        return end if limit is None else min(end, limit)
 
     def show(self, polys: list[Poly], extra: tuple[str, ...] = ()) -> list[str]:
         return [format_poly(p, self.mechanism.variables + list(extra), params=len(extra))
@@ -365,16 +373,21 @@ def find_points(a: Analysis) -> Analysis:
                       [f"a generic point of singular-set part {k} ({'; '.join(part.sources)})"])
         orbit.generic_of = k
         a.orbits.append(orbit)
-    for index, orbit in enumerate(a.orbits, start=1):
-        shape = a.parse(v[f"prime.{index}.shape"], ("T",))
-        minpoly_t, coords = _read_shape(shape, n)
-        scale = nf.integral_scaling(minpoly_t)
-        orbit.minpoly = nf.rescale(minpoly_t, scale)
-        # T = a / scale
-        orbit.coordinates = [[c / scale ** k for k, c in enumerate(g)] for g in coords]
-        orbit.points = _points_of(a, orbit, index)
-        for point in orbit.points:
-            point.generic_point_of = orbit.generic_of
+    deadline = a.deadline(a.options.timeout)
+    try:
+        for index, orbit in enumerate(a.orbits, start=1):
+            shape = a.parse(v[f"prime.{index}.shape"], ("T",))
+            minpoly_t, coords = _read_shape(shape, n)
+            scale = nf.integral_scaling(minpoly_t)
+            orbit.minpoly = nf.rescale(minpoly_t, scale)
+            # T = a / scale
+            orbit.coordinates = [[c / scale ** k for k, c in enumerate(g)] for g in coords]
+            orbit.points = _points_of(a, orbit, index, deadline)
+            for point in orbit.points:
+                point.generic_point_of = orbit.generic_of
+    except TimeoutError:
+        _keep_orbits_as_parts(a)
+        raise StepTimeout("points: the real roots", a.options.timeout) from None
     return a
 
 
@@ -406,7 +419,8 @@ def _poly_in_a(coeffs) -> Poly:
     return Poly(1, {(k,): Fraction(c) for k, c in enumerate(coeffs) if c})
 
 
-def _points_of(a: Analysis, orbit: Orbit, index: int) -> list[SingularPoint]:
+def _points_of(a: Analysis, orbit: Orbit, index: int,
+               deadline: float | None = None) -> list[SingularPoint]:
     degree = len(orbit.minpoly) - 1
     points = []
     if degree == 1:
@@ -418,7 +432,7 @@ def _points_of(a: Analysis, orbit: Orbit, index: int) -> list[SingularPoint]:
                               numeric=[_num(float(c)) for c in coords], real=True,
                               field=field_, sources=orbit.sources)]
     minpoly_text = format_poly(_poly_in_a(orbit.minpoly), ["a"])
-    for r, (root, real) in enumerate(nf.roots_with_realness(orbit.minpoly)):
+    for r, (root, real) in enumerate(nf.roots_with_realness(orbit.minpoly, deadline)):
         numeric = [nf.evaluate([complex(c) for c in g], root) for g in orbit.coordinates]
         if degree == 2:
             sign = 0 if _near(root, nf.quadratic_root_text_value(orbit.minpoly, 0)) else 1
@@ -890,13 +904,17 @@ def certify_real_motions(a: Analysis) -> Analysis:
                     for k, _ in owner]
         v = a.run("points.sing.j2", "real", primes=[], sections=[], mode_sections=sections,
                   candidates=_ideal_text(a, _candidates(n)))
+        deadline = a.deadline(a.options.timeout)
         for s, (_, mode) in enumerate(owner, start=1):
             # a plane containing a whole component gives no zero-dimensional prime: skipped
             minpolys = [v[key] for key in (f"msection.{s}.{m}.minpoly"
                                            for m in range(1, _int(v, f"msection.{s}.count") + 1))
                         if key in v]
-            real = any(nf.real_root_count(_univariate(a.parse(text, ("T",))[0], n)) > 0
-                       for text in minpolys)
+            try:
+                real = any(nf.real_root_count(_univariate(a.parse(text, ("T",))[0], n),
+                                              deadline) > 0 for text in minpolys)
+            except TimeoutError:
+                raise StepTimeout("real motions: the real roots", a.options.timeout) from None
             if real and v[f"msection.{s}.avoids_singular_locus"] == "1":
                 mode.real_motion = True
     return a
@@ -922,6 +940,8 @@ def certify_real_points(a: Analysis) -> Analysis:
               "centre": [to_singular(Poly.const(n, Fraction(rng.randint(-9, 9))), a.names)
                          for _ in range(n)]}
              for k, mode in todo]
+    bound = min(a.options.timeout, REAL_POINTS_SECONDS)
+    deadline = a.deadline(bound)  # the Singular run and the root counts together
     try:
         # An extra, not a stage of the result: bounded on its own, never the run's end.
         v = a.run("realpoints.sing.j2", "realpoints", timeout=min(a.options.timeout,
@@ -942,10 +962,13 @@ def certify_real_points(a: Analysis) -> Analysis:
         def real_roots(key):
             if key not in v:
                 return 0
-            return nf.real_root_count(_univariate(a.parse(v[key], ("T",))[0], n))
+            return nf.real_root_count(_univariate(a.parse(v[key], ("T",))[0], n), deadline)
 
-        counts = [(real_roots(f"{key}.minpoly"), real_roots(f"{key}.singular_minpoly"))
-                  for key in keys]
+        try:
+            counts = [(real_roots(f"{key}.minpoly"), real_roots(f"{key}.singular_minpoly"))
+                      for key in keys]
+        except TimeoutError:  # left undecided, as when the run does not finish
+            continue
         mode.real_points = any(total for total, _ in counts)
         if mode.dimension > 0 and any(total > singular for total, singular in counts):
             mode.real_motion = True  # a real nearest point off the singular locus

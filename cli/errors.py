@@ -124,6 +124,16 @@ class SingularTimeout(ResourceLimit):
         super().__init__(step, values, text)
 
 
+class StepTimeout(SingularTimeout):
+    """Raised when mmode's own work on a step's results (counting real roots, say)
+    exceeds the step's time limit."""
+
+    def __init__(self, step: str, seconds: float):
+        super().__init__(step, seconds)
+        self.args = (f"step '{step}' hit the time limit of {seconds:g} s in mmode's own "
+                     "work on Singular's results (raise it with --timeout)",)
+
+
 class SingularOutOfMemory(ResourceLimit):
     """Raised when a Singular run exceeds its address-space limit (``--memory-limit``)."""
 

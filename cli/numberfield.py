@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import cmath
 import math
+import time
 from fractions import Fraction
 
 # Univariate polynomials are coefficient lists, lowest degree first.
@@ -68,32 +69,60 @@ def _derivative(p):
     return [i * c for i, c in enumerate(p)][1:] or [Fraction(0)]
 
 
-def _remainder(a, b):
-    a = [Fraction(c) for c in a]
-    b = _trim(b)
+def _integral(p) -> list[int]:
+    """A positive multiple of p with coprime integer coefficients."""
+    p = _trim([Fraction(c) for c in p])
+    lcm = 1
+    for c in p:
+        lcm = lcm * c.denominator // math.gcd(lcm, c.denominator)
+    ints = [int(c * lcm) for c in p]
+    return _primitive(ints)
+
+
+def _primitive(p: list[int]) -> list[int]:
+    g = 0
+    for c in p:
+        g = math.gcd(g, c)
+    return [c // g for c in p] if g > 1 else p
+
+
+def _negated_remainder(a: list[int], b: list[int]) -> list[int]:
+    """A positive multiple of -(a mod b), primitive: the next term of a Sturm sequence.
+    Pseudo-division multiplies a by lc(b) at each step; where lc(b) < 0 an odd number
+    of steps flips the sign, which is undone."""
+    a = list(a)
+    lead, steps = b[-1], 0
     while len(a) >= len(b) and any(a):
         if a[-1] == 0:
             a.pop()
             continue
-        q = a[-1] / b[-1]
-        shift = len(a) - len(b)
+        q, shift = a[-1], len(a) - len(b)
+        a = [c * lead for c in a]
         for i, c in enumerate(b):
             a[shift + i] -= q * c
         a.pop()
-    return _trim(a or [Fraction(0)])
+        steps += 1
+    a = _trim(a or [0])
+    sign = -1 if (lead < 0 and steps % 2) else 1
+    return _primitive([-sign * c for c in a])
 
 
-def real_root_count(p) -> int:
-    """Number of distinct real roots (Sturm's theorem), exact."""
-    p = _trim([Fraction(c) for c in p])
+def real_root_count(p, deadline: float | None = None) -> int:
+    """Number of distinct real roots (Sturm's theorem), exact: a primitive remainder
+    sequence over the integers (over Q the coefficients' fractions took 40 s on a
+    degree-30 polynomial; primitive parts keep them small).  Past ``deadline``
+    (time.monotonic()) it raises TimeoutError."""
+    p = _integral(p)
     if len(p) <= 1:
         return 0
-    seq = [p, _derivative(p)]
-    while len(seq[-1]) > 1 or seq[-1][0] != 0:
-        r = _remainder(seq[-2], seq[-1])
+    seq = [p, _primitive(_derivative(p))]
+    while len(seq[-1]) > 1:
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutError("the real-root count ran past its time limit")
+        r = _negated_remainder(seq[-2], seq[-1])
         if len(r) == 1 and r[0] == 0:
             break
-        seq.append([-c for c in r])
+        seq.append(r)
 
     def changes(signs):
         signs = [s for s in signs if s != 0]
@@ -104,9 +133,12 @@ def real_root_count(p) -> int:
     return changes(at_minus) - changes(at_plus)
 
 
-def complex_roots(p, iterations: int = 500):
+def complex_roots(p, iterations: int = 500, deadline: float | None = None):
     """All roots of a squarefree polynomial, numerically (Aberth's method)."""
-    coeffs = [complex(c) for c in _trim(p)]
+    p = _trim([Fraction(c) for c in p])
+    # Scaled by the largest coefficient first: a coefficient past 1e308 is no float.
+    biggest = max(abs(c) for c in p) or Fraction(1)
+    coeffs = [complex(float(c / biggest)) for c in p]
     d = len(coeffs) - 1
     if d == 1:
         return [-coeffs[0] / coeffs[1]]
@@ -116,6 +148,8 @@ def complex_roots(p, iterations: int = 500):
     z = [radius * cmath.exp(2j * math.pi * (k + 0.25) / d) for k in range(d)]
     dp = [i * c for i, c in enumerate(coeffs)][1:]
     for _ in range(iterations):
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutError("the numeric roots ran past their time limit")
         biggest = 0.0
         for k in range(d):
             pk, dpk = evaluate(coeffs, z[k]), evaluate(dp, z[k])
@@ -131,10 +165,11 @@ def complex_roots(p, iterations: int = 500):
     return z
 
 
-def roots_with_realness(p):
-    """Roots as complex numbers, the exactly counted real ones first (imag set to 0)."""
-    roots = complex_roots(p)
-    n_real = real_root_count(p)
+def roots_with_realness(p, deadline: float | None = None):
+    """Roots as complex numbers, the exactly counted real ones first (imag set to 0);
+    TimeoutError past ``deadline``."""
+    roots = complex_roots(p, deadline=deadline)
+    n_real = real_root_count(p, deadline)
     roots.sort(key=lambda z: abs(z.imag))
     real = sorted(z.real for z in roots[:n_real])
     nonreal = sorted(roots[n_real:], key=lambda z: (z.real, z.imag))

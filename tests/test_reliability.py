@@ -189,3 +189,17 @@ def test_error_lines_escape_what_the_spec_put_in_them(tmp_path, capsys):
     assert err == (f"mmode: {spec}:4:1: k\\x1b]0;pwned\\x07k\\u202e: unknown key "
                    "(known keys: name, description, source, variables, angles, parameters, "
                    "equations, planar_linkage, expected)\n")
+
+
+@pytest.mark.singular
+def test_the_real_root_counts_stay_inside_the_time_limit():
+    import io
+    import json
+    out = io.StringIO()
+    start = time.monotonic()
+    status = run_analyze(FIXTURES / "four-bar-with-a-ground-pivot-far-away.yaml",
+                         output_format="json", out=out, timeout=5)
+    assert time.monotonic() - start < 5 + 5
+    assert status == 0
+    (mode,) = json.loads(out.getvalue())["modes"]
+    assert mode["real_points"] is False  # by hand: the loop cannot close (see the spec)
