@@ -28,3 +28,37 @@ def pytest_collection_modifyitems(config, items):
 @pytest.fixture
 def fixture_path():
     return lambda name: FIXTURES / name
+
+
+@pytest.fixture(autouse=True)
+def singular_only_where_marked(request, monkeypatch):
+    """A test that runs a script on the real Singular must say so with the `singular`
+    marker (CI relies on it to know what ran); fakes for error paths need no marker.
+    Warm processes started ahead of need do not count until a script reaches one."""
+    if "singular" in request.node.keywords:
+        return
+    real = shutil.which("Singular")
+    if not real:
+        return
+    real = os.path.realpath(real)
+    from mmode import processes, singular
+
+    def refuse():
+        pytest.fail("this test runs a script on the real Singular: mark it "
+                    "@pytest.mark.singular")
+
+    start, take = processes.start, singular.WarmStarts.take
+
+    def guarded_start(argv, **kwargs):
+        if os.path.realpath(argv[0]) == real and argv[-1].endswith(".sing"):
+            refuse()
+        return start(argv, **kwargs)
+
+    def guarded_take(self):
+        proc = take(self)
+        if proc is not None and os.path.realpath(self.singular.path) == real:
+            refuse()
+        return proc
+
+    monkeypatch.setattr(processes, "start", guarded_start)
+    monkeypatch.setattr(singular.WarmStarts, "take", guarded_take)

@@ -294,10 +294,14 @@ def test_ctrl_c_during_the_point_runs_leaves_no_process(fake, monkeypatch):
 
 
 def _interrupt_once(ready):
-    """SIGINT to this process once ready() holds (checked every 10 ms, for 10 s)."""
+    """SIGINT to this process once ready() holds (checked every 10 ms, for 10 s).
+    Python's own handler is installed first: pytest run in the background inherits
+    SIGINT as ignored, and the signal would then never arrive as KeyboardInterrupt."""
     import os
     import signal
     import threading
+
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
     def fire():
         deadline = time.monotonic() + 10
