@@ -96,7 +96,7 @@ class SingularSetPart:
 
 @dataclass
 class Report:
-    status: str  # "ok" or "timeout"
+    status: str  # "ok", "timeout" or "out-of-memory"
     mechanism: dict
     variables: list[str]
     equations: list[str]
