@@ -15,8 +15,8 @@ from pathlib import Path
 import click
 
 from . import __version__
-from .errors import (EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, BadOption, MmodeError, SpecError,
-                     SingularNotFound)
+from .errors import (EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, BadOption,
+                     MmodeError, SingularNotFound, SpecError)
 
 
 def _version_message() -> str:
@@ -31,39 +31,53 @@ def cli():
     computed exactly with Singular."""
 
 
+def analysis_options(command):
+    """The options every command that analyses takes (analyze, batch, check)."""
+    options = [
+        click.option("--timeout", type=click.FloatRange(min=0.1), default=300.0,
+                     show_default=True, help="Time limit in seconds for each Singular run."),
+        click.option("--max-time", type=click.FloatRange(min=0.1), default=None,
+                     help="Time limit in seconds for the whole analysis of a spec (default: "
+                          "none; each run still has --timeout).  What finished is reported, "
+                          "exit status 4."),
+        click.option("--memory-limit", metavar="SIZE", default=None,
+                     help="Address-space limit of each Singular process, e.g. 2G or 512M, "
+                          "or 'none' [default: three quarters of the machine's memory, "
+                          "shared by the processes that run at once]."),
+        click.option("--singular", "singular_path", metavar="PATH",
+                     help="The Singular binary (default: $MMODE_SINGULAR, then Singular on "
+                          "PATH)."),
+        click.option("--decomposition",
+                     type=click.Choice(["auto", "minAssGTZ", "minAssChar", "minAssSplit"]),
+                     default="auto", show_default=True,
+                     help="Singular's algorithm for the minimal associated primes; auto runs "
+                          "minAssChar and minAssGTZ side by side (minAssChar and "
+                          "minAssSplit, a split on variables that enter linearly, where "
+                          "there are such) and takes the first answer."),
+        click.option("--multiplicity", type=click.Choice(["auto", "delta-adic", "modular"]),
+                     default="auto", show_default=True,
+                     help="How intersection multiplicities are computed: auto takes the "
+                          "fastest exact route (parameter ideal or verified minimal "
+                          "reduction where the product is Cohen-Macaulay, Rees' equality for "
+                          "transversal cones, else the delta-adic standard basis, over a "
+                          "number field first modulo two primes and then confirmed exactly "
+                          "within 60 s); delta-adic uses the exact delta-adic route "
+                          "everywhere, modular that route modulo two primes, then confirmed, "
+                          "everywhere (cross-checks)."),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
 @cli.command()
 @click.argument("spec", type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--format", "output_format", type=click.Choice(["terminal", "json", "markdown"]),
               default="terminal", show_default=True, help="Report format (on stdout).")
 @click.option("--keep-scripts", type=click.Path(file_okay=False, path_type=Path),
-              help="Write every generated Singular script and its raw output here.")
-@click.option("--timeout", type=click.FloatRange(min=0.1), default=300.0, show_default=True,
-              help="Time limit in seconds for each Singular run.")
-@click.option("--max-time", type=click.FloatRange(min=0.1), default=None,
-              help="Time limit in seconds for the whole analysis (default: none; each "
-                   "run still has --timeout).  What finished is reported, exit status 4.")
-@click.option("--memory-limit", metavar="SIZE", default=None,
-              help="Address-space limit of each Singular process, e.g. 2G or 512M, or "
-                   "'none' [default: three quarters of the machine's memory, shared by "
-                   "the processes that run at once].")
-@click.option("--singular", "singular_path", metavar="PATH",
-              help="The Singular binary (default: $MMODE_SINGULAR, then Singular on PATH).")
-@click.option("--decomposition",
-              type=click.Choice(["auto", "minAssGTZ", "minAssChar", "minAssSplit"]),
-              default="auto", show_default=True,
-              help="Singular's algorithm for the minimal associated primes; auto runs "
-                   "minAssChar and minAssGTZ side by side (minAssChar and minAssSplit, "
-                   "a split on variables that enter linearly, where there are such) and "
-                   "takes the first answer.")
-@click.option("--multiplicity", type=click.Choice(["auto", "delta-adic", "modular"]),
-              default="auto", show_default=True,
-              help="How intersection multiplicities are computed: auto takes the fastest "
-                   "exact route (parameter ideal or verified minimal reduction where the "
-                   "product is Cohen-Macaulay, Rees' equality for transversal cones, else "
-                   "the delta-adic standard basis, over a number field first modulo two "
-                   "primes and then confirmed exactly within 60 s); delta-adic uses the "
-                   "exact delta-adic route everywhere, modular that route modulo two "
-                   "primes, then confirmed, everywhere (cross-checks).")
+              help="Write every generated Singular script and its raw output into a "
+                   "folder of this run's own under this one.")
+@analysis_options
 @click.option("--progress/--no-progress", default=None,
               help="Say on stderr which step runs and how long each took "
                    "[default: when stderr is a terminal].")
@@ -214,6 +228,107 @@ def keep_folder(keep_scripts, spec_path) -> Path | None:
             raise BadOption(f"--keep-scripts {keep_scripts}: cannot create a folder there "
                             f"({e.strerror or e})") from None
     raise BadOption(f"--keep-scripts: cannot create a folder of its own in {keep_scripts}")
+
+
+def _batch_command(check: bool):
+    def command(specs, jobs, out_dir, cache_dir, no_cache, output_format, junit, quiet,
+                timeout, max_time, memory_limit, singular_path, decomposition, multiplicity):
+        sys.exit(run_batch_command(
+            specs, check=check, jobs=jobs, out_dir=out_dir, cache_dir=cache_dir,
+            no_cache=no_cache, output_format=output_format, junit=junit, quiet=quiet,
+            timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+            singular_path=singular_path, decomposition=decomposition,
+            multiplicity=multiplicity))
+
+    command = analysis_options(command)
+    for option in reversed([
+        click.argument("specs", nargs=-1, required=True,
+                       type=click.Path(exists=True, path_type=Path)),
+        click.option("--jobs", "-j", type=click.IntRange(min=1), default=None,
+                     help="Specs analysed at once [default: the cores]; each gets its "
+                          "share of the cores and of the memory."),
+        click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+                     help="Write each spec's JSON report (the analyze schema) here, as "
+                          "<spec stem>.json, atomically."),
+        click.option("--cache-dir", type=click.Path(file_okay=False, path_type=Path),
+                     help="Where finished analyses are kept [default: "
+                          "$XDG_CACHE_HOME/mmode, else ~/.cache/mmode]."),
+        click.option("--no-cache", is_flag=True, help="Neither read nor write the cache."),
+        click.option("--format", "output_format", type=click.Choice(["table", "json"]),
+                     default="table", show_default=True, help="The summary on stdout."),
+        click.option("--junit", type=click.Path(dir_okay=False, path_type=Path),
+                     help="Write JUnit XML here: one test case per spec."),
+        click.option("--quiet", "-q", is_flag=True, help="No progress on stderr."),
+    ]):
+        command = option(command)
+    return command
+
+
+def batch_check_doc(check: bool) -> str:
+    what = ("Analyse every spec and compare it with its expected: block: each key is "
+            "compared and each difference printed (key, expected, got)." if check else
+            "Analyse every spec (files, or the *.yaml files under folders), several at once.")
+    return (what + "  A spec that fails or hits a limit is reported while the others go "
+            "on; finished analyses are cached, so a rerun (also after a kill) recomputes "
+            "only what changed or had not finished.\n\nExit status: 0 all ok, "
+            + ("5 an expectation differs, " if check else "")
+            + "else the most severe of the specs' (1 internal error, 3 Singular failed, "
+            "2 bad input, 4 a limit hit), 128+N killed by signal N.")
+
+
+def _register_batch_commands():
+    for name, check in (("batch", False), ("check", True)):
+        command = _batch_command(check)
+        command.__doc__ = batch_check_doc(check)
+        cli.command(name=name, help=command.__doc__)(command)
+
+
+def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=None,
+                      no_cache=False, output_format="table", junit=None, quiet=False,
+                      timeout=300.0, max_time=None, memory_limit=None, singular_path=None,
+                      decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
+    """What `mmode batch` and `mmode check` do; returns the exit status."""
+    from . import processes
+    from .batch import BatchOptions, default_cache_dir, exit_status, find_specs, run_batch
+    from .batch_output import Progress, as_json, table, write_junit
+    from .singular import cpu_count
+    out = out or sys.stdout
+    try:
+        with processes.termination_handlers():
+            files = find_specs(specs)
+            if not files:
+                raise BadOption("no spec files (*.yaml, *.yml) in " + ", ".join(map(str, specs)))
+            if memory_limit is not None:
+                parse_memory_limit(memory_limit, 1)  # a bad size is said before any run
+            options = BatchOptions(
+                timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+                decomposition=decomposition, multiplicity=multiplicity,
+                singular_path=singular_path, jobs=jobs or cpu_count(),
+                cache_dir=None if no_cache else (cache_dir or default_cache_dir()),
+                out_dir=out_dir, check=check)
+            results = run_batch(files, options, Progress(len(files), quiet=quiet,
+                                                         stream=err))
+            out.write(as_json(results) if output_format == "json" else table(results))
+            if junit:
+                write_junit(junit, results, suite="mmode check" if check else "mmode batch")
+            return exit_status(results)
+    except MmodeError as e:
+        say(e.message())
+        return e.exit_code
+    except KeyboardInterrupt:
+        say("interrupted")
+        return 130
+    except processes.Terminated as e:
+        say(f"terminated by {e}")
+        return 128 + e.signum
+    except OSError as e:  # --out, --junit or the cache cannot be written
+        say(f"cannot write {e.filename}: {e.strerror}")
+        return EXIT_BAD_INPUT
+    finally:
+        processes.kill_all()
+
+
+_register_batch_commands()
 
 
 @cli.command()

@@ -14,6 +14,7 @@ Exit statuses (documented in the README):
 4      a limit stopped a Singular run: time (``--timeout``, ``--max-time``) or
        memory (``--memory-limit``); partial results kept, the report's status
        says which (``timeout``, ``out-of-memory``)
+5      ``mmode check``: an analysis differs from its spec's ``expected:`` block
 128+N  killed by signal N (130 Ctrl-C, 129 SIGHUP, 143 SIGTERM): no Singular is
        left running; kept scripts stay
 =====  =====================================================================
@@ -27,6 +28,7 @@ EXIT_BAD_INPUT = 2
 EXIT_SINGULAR = 3
 EXIT_LIMIT = 4
 EXIT_TIMEOUT = EXIT_LIMIT  # the name older code and tests use
+EXIT_MISMATCH = 5
 
 
 class MmodeError(Exception):

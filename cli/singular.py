@@ -159,11 +159,14 @@ class WarmStarts:
 
 
 def cpu_count() -> int:
-    """The cores this process may use (all of them where affinity is unknown)."""
+    """The cores this process may use (all of them where affinity is unknown), or
+    its share $MMODE_CORES when a batch runs several analyses at once."""
     try:
-        return len(os.sched_getaffinity(0))
+        cores = len(os.sched_getaffinity(0))
     except AttributeError:  # macOS
-        return os.cpu_count() or 1
+        cores = os.cpu_count() or 1
+    share = os.environ.get("MMODE_CORES", "")
+    return max(1, min(cores, int(share))) if share.isdigit() and int(share) > 0 else cores
 
 
 def _environment(home: str) -> dict[str, str]:

@@ -2,13 +2,11 @@
 tests/golden/<case>/spec.yaml.  Expected facts come from the literature or
 from computations by hand written into each spec's description."""
 
-from collections import Counter
-
 import pytest
-import sympy as sp
 
 from conftest import ROOT
 from helpers import analyze_json
+from mmode.expectations import compare
 from mmode.spec import load_spec
 
 CASES = sorted(list((ROOT / "mechanisms").glob("*.yaml")) +
@@ -17,12 +15,6 @@ CASES = sorted(list((ROOT / "mechanisms").glob("*.yaml")) +
 
 def _case_id(path):
     return path.parent.name if path.name == "spec.yaml" else path.stem
-
-
-def _close(numeric, expected):
-    value = complex(sp.N(sp.sympify(expected), 30))
-    got = complex(numeric.replace("i", "j")) if "i" in numeric else complex(float(numeric))
-    return abs(got - value) < 1e-8
 
 
 # Small cases over Q on which the delta-adic standard basis, mmode's most general
@@ -89,48 +81,6 @@ def _check_expected_facts(spec, **options):
     limit = expected.get("time_limit")
     report = (analyze_json(spec, partial_ok=True, timeout=limit, **options) if limit
               else analyze_json(spec, **options))
-    modes = report["modes"]
-    # isolated singular points: generic points of singular curves and surfaces are not
-    points = [p for p in report["singular_points"] if p["generic_point_of"] is None]
-    checks = {
-        "radical": lambda: report["ideal"]["radical"],
-        "prime": lambda: report["ideal"]["prime"],
-        "modes": lambda: len(modes),
-        "mode_dimensions": lambda: sorted(m["dimension"] for m in modes),
-        "modes_smooth": lambda: sorted(m["smooth"] for m in modes),
-        "singular_points": lambda: len(points),
-        "real_motions": lambda: sum(bool(m["real_motion"]) for m in modes),
-        "complex_only_modes": lambda: sum(m["real_points"] is False for m in modes),
-        "real_rigid_modes": lambda: sum(m["dimension"] == 0 and m["real_points"] is True
-                                        for m in modes),
-        "singular_set_dimensions": lambda: sorted(s["dimension"] for s in report["singular_set"]),
-        "real_singular_points": lambda: sum(p["real"] for p in points),
-    }
-    for key, got in checks.items():
-        if key in expected:
-            want = expected[key]
-            if key in ("mode_dimensions", "modes_smooth", "singular_set_dimensions"):
-                want = sorted(want)
-            assert got() == want, key
-    for want in expected.get("points", []):
-        matches = [p for p in points
-                   if all(_close(n, c) for n, c in zip(p["numeric"], want["coordinates"]))]
-        assert len(matches) == 1, f"no single point at {want['coordinates']}"
-        p = matches[0]
-        if "modes" in want:
-            assert len(p["modes"]) == want["modes"]
-        if "multiplicity" in want:
-            assert p["multiplicity"] == want["multiplicity"]
-        if "tangent_cone_components" in want:
-            got = sorted(c["multiplicity"] for c in p["tangent_cone"]["components"]
-                         if not c["embedded"])
-            assert got == sorted(want["tangent_cone_components"])
-        if "tangent_cone_lines" in want:  # distinct lines over C of a curve's cone
-            assert sum(c["degree"] for c in p["tangent_cone"]["components"]
-                       if not c["embedded"] and c["dimension"] == 1) == want["tangent_cone_lines"]
-        ims = p["intersection_multiplicities"]
-        if "intersection_multiplicities" in want:
-            assert Counter(i["value"] for i in ims) == Counter(want["intersection_multiplicities"])
-        if "tangential_pairs" in want:
-            assert sum(bool(i["tangential"]) for i in ims) == want["tangential_pairs"]
+    mismatches = compare(expected, report)
+    assert not mismatches, "; ".join(map(str, mismatches))
     return report

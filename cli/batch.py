@@ -1,0 +1,306 @@
+"""Many specs at once: ``mmode batch`` and ``mmode check``.
+
+Each spec is analysed by a ``mmode analyze --format json`` process of its own (its
+limits, its Singular processes, its cleanup: a spec that fails, hangs or crashes
+leaves the others alone), ``jobs`` at a time, each with its share of the cores
+(``MMODE_CORES``) and of the memory.  Results go to a cache keyed by what decides
+them (the normalised spec, the options, Singular's identity, mmode's version), so a
+rerun, or a rerun after a kill, recomputes only what changed or had not finished.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import __version__, processes
+from .errors import (EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_MISMATCH, EXIT_OK,
+                     EXIT_SINGULAR, SpecError)
+from .expectations import Mismatch, compare
+
+CACHE_SCHEMA = 1
+
+
+@dataclass(frozen=True)
+class BatchOptions:
+    """What every spec of a batch is analysed with."""
+
+    timeout: float = 300.0
+    max_time: float | None = None
+    memory_limit: str | None = None
+    decomposition: str = "auto"
+    multiplicity: str = "auto"
+    singular_path: str | None = None
+    jobs: int = 1
+    cache_dir: Path | None = None  # None: no cache
+    out_dir: Path | None = None
+    check: bool = False  # compare each spec's expected: block
+
+
+@dataclass
+class SpecResult:
+    """The outcome for one spec; ``status``: ok, timeout, out-of-memory, failed,
+    bad-input, internal-error, interrupted, or mismatch (check only)."""
+
+    spec: Path
+    status: str
+    exit_code: int
+    seconds: float
+    report: dict | None = None
+    message: str = ""
+    cached: bool = False
+    mismatches: list[Mismatch] = field(default_factory=list)
+
+    @property
+    def name(self) -> str:
+        return (self.report or {}).get("mechanism", {}).get("name") or self.spec.stem
+
+    def to_json(self) -> dict:
+        return {"spec": str(self.spec), "name": self.name, "status": self.status,
+                "exit_code": self.exit_code, "seconds": round(self.seconds, 3),
+                "cached": self.cached, "message": self.message,
+                "mismatches": [m.to_json() for m in self.mismatches],
+                "summary": summary_of(self.report) if self.report else None}
+
+
+def summary_of(report: dict) -> dict:
+    """The facts of one row of the summary table."""
+    points = [p for p in report.get("singular_points", []) if p.get("generic_point_of") is None]
+    tangential = sum(bool(i.get("tangential")) for p in report.get("singular_points", [])
+                     for i in p.get("intersection_multiplicities") or [])
+    return {"modes": len(report.get("modes", [])),
+            "dof": sorted((m["dimension"] for m in report.get("modes", [])), reverse=True),
+            "singular_points": len(points), "tangential_meetings": tangential}
+
+
+def find_specs(paths) -> list[Path]:
+    """The spec files named, and the *.yaml/*.yml files under the folders named, in
+    order and once each."""
+    found: list[Path] = []
+    for path in map(Path, paths):
+        if path.is_dir():
+            found += sorted(p for p in path.rglob("*") if p.suffix in (".yaml", ".yml")
+                            and p.is_file())
+        else:
+            found.append(path)
+    return list(dict.fromkeys(found))
+
+
+def _severity(code: int) -> int:
+    # which status a batch exits with when several differ: a bug first, then a failing
+    # Singular, bad input, a difference from the expectations, a limit
+    order = {EXIT_INTERNAL: 5, EXIT_SINGULAR: 4, EXIT_BAD_INPUT: 3, EXIT_MISMATCH: 2,
+             EXIT_LIMIT: 1, EXIT_OK: 0}
+    return order.get(code, 6)
+
+
+def exit_status(results: list[SpecResult]) -> int:
+    """The batch's exit status: 0 if every spec is ok, else the most severe."""
+    return max((r.exit_code for r in results), key=_severity, default=EXIT_OK)
+
+
+def cache_key(spec: Path, options: BatchOptions, singular_id: str) -> str | None:
+    """A hash of what decides the result, or None when the spec does not parse (it is
+    then run, to say why)."""
+    from .polynomials import to_singular
+    from .spec import load_spec
+    try:
+        m = load_spec(spec)
+    except SpecError:
+        return None
+    names = [f"v{k + 1}" for k in range(len(m.variables))]
+    blob = {"schema": CACHE_SCHEMA, "mmode": __version__, "singular": singular_id,
+            "spec": {"name": m.name, "source": m.source, "description": m.description,
+                     "variables": m.variables,
+                     "equations": [to_singular(p, names) for p in m.equations]},
+            "options": {"decomposition": options.decomposition,
+                        "multiplicity": options.multiplicity}}
+    text = json.dumps(blob, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def singular_identity(singular_path: str | None) -> str:
+    """The binary's path, version and content hash: a cache is never shared across
+    Singular builds."""
+    from .singular import find_singular
+    singular = find_singular(singular_path)
+    digest = hashlib.sha256()
+    with open(singular.path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return f"{singular.path}:{digest.hexdigest()}"
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def default_cache_dir() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "mmode"
+
+
+_STATUS_OF_EXIT = {EXIT_OK: "ok", EXIT_BAD_INPUT: "bad-input", EXIT_SINGULAR: "failed",
+                   EXIT_INTERNAL: "internal-error"}
+
+
+def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None,
+               timeout_override: float | None) -> SpecResult:
+    argv = [sys.executable, "-m", "mmode", "analyze", str(spec), "--format", "json",
+            "--timeout", str(timeout_override or options.timeout),
+            "--decomposition", options.decomposition, "--multiplicity", options.multiplicity,
+            "--no-progress"]
+    if options.max_time:
+        argv += ["--max-time", str(options.max_time)]
+    if memory:
+        argv += ["--memory-limit", memory]
+    if options.singular_path:
+        argv += ["--singular", options.singular_path]
+    env = dict(os.environ, MMODE_CORES=str(cores))
+    start = time.monotonic()
+    proc = processes.start(argv, memory_limit=None, cpu_seconds=None, stdin=subprocess.DEVNULL,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        stdout, stderr = proc.communicate()
+    except BaseException:
+        processes.kill_group(proc)
+        proc.communicate()
+        raise
+    finally:
+        processes.forget(proc)
+    seconds = time.monotonic() - start
+    lines = [line[len("mmode: "):] if line.startswith("mmode: ") else line
+             for line in stderr.splitlines() if not line.startswith("mmode: keeping")]
+    message = "; ".join(lines)
+    report = None
+    if proc.returncode in (EXIT_OK, EXIT_LIMIT):
+        try:
+            report = json.loads(stdout)
+        except ValueError:
+            return SpecResult(spec, "internal-error", EXIT_INTERNAL, seconds,
+                              message="the analysis printed no JSON report")
+    if proc.returncode == EXIT_LIMIT:
+        status = report.get("status", "timeout")
+    elif proc.returncode < 0 or proc.returncode >= 128:
+        status, message = "failed", message or f"killed by signal {abs(proc.returncode) % 128}"
+        return SpecResult(spec, status, EXIT_SINGULAR, seconds, message=message)
+    else:
+        status = _STATUS_OF_EXIT.get(proc.returncode, "internal-error")
+    return SpecResult(spec, status, proc.returncode, seconds, report=report, message=message)
+
+
+def _check(result: SpecResult, expected: dict | None) -> SpecResult:
+    """Compare the expectations: a spec with none passes if it ran."""
+    if result.report is None or not expected:
+        return result
+    partial_ok = bool(expected.get("time_limit")) and result.status == "timeout"
+    if result.status != "ok" and not partial_ok:
+        return result
+    result.mismatches = compare(expected, result.report)
+    if result.mismatches:
+        result.status, result.exit_code = "mismatch", EXIT_MISMATCH
+    elif partial_ok:
+        result.status, result.exit_code = "ok", EXIT_OK  # the facts hold within its limit
+    return result
+
+
+def run_batch(specs: list[Path], options: BatchOptions,
+              on_result=lambda result, done, total: None) -> list[SpecResult]:
+    """Analyse every spec; ``on_result`` is called as each one ends (from a worker
+    thread, under a lock).  Results come back in the order of ``specs``."""
+    from .singular import cpu_count
+    from .spec import load_spec
+    jobs = max(1, min(options.jobs, len(specs) or 1))
+    cores = max(1, cpu_count() // jobs)
+    memory = _memory_share(options.memory_limit, jobs, cores)
+    identity = singular_identity(options.singular_path) if options.cache_dir else ""
+    results: list[SpecResult | None] = [None] * len(specs)
+    todo = list(enumerate(specs))
+    lock = threading.Lock()
+    failure: list[BaseException] = []
+    stop = threading.Event()
+
+    def expectations(spec):
+        try:
+            return load_spec(spec).expected
+        except SpecError:
+            return None
+
+    def one(spec: Path) -> SpecResult:
+        expected = expectations(spec) if options.check else None
+        key = cache_key(spec, options, identity) if options.cache_dir else None
+        cached = _cached(options.cache_dir, key)
+        limit = (expected or {}).get("time_limit") if options.check else None
+        if cached is not None and not limit:
+            result = SpecResult(spec, "ok", EXIT_OK, 0.0, report=cached, cached=True)
+        else:
+            result = _run_child(spec, options, cores, memory, limit)
+            if key and result.status == "ok" and result.report is not None:
+                _write_atomically(options.cache_dir / key[:2] / f"{key}.json",
+                                  json.dumps(result.report, sort_keys=True))
+        if options.out_dir and result.report is not None:
+            _write_atomically(options.out_dir / f"{spec.stem}.json",
+                              json.dumps(result.report, indent=2, sort_keys=True) + "\n")
+        return _check(result, expected) if options.check else result
+
+    def worker():
+        while not stop.is_set():
+            with lock:
+                if not todo:
+                    return
+                index, spec = todo.pop(0)
+            try:
+                result = one(spec)
+            except BaseException as e:  # noqa: BLE001 - handed to the caller
+                with lock:
+                    failure.append(e)
+                stop.set()
+                return
+            with lock:
+                results[index] = result
+                on_result(result, sum(r is not None for r in results), len(specs))
+
+    threads = [threading.Thread(target=worker, daemon=True) for _ in range(jobs)]
+    try:
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    finally:  # Ctrl-C, SIGTERM: the children die with the batch
+        stop.set()
+        processes.kill_all()
+        for t in threads:
+            t.join()
+    if failure:
+        raise failure[0]
+    return [r for r in results if r is not None]
+
+
+def _cached(cache_dir: Path | None, key: str | None) -> dict | None:
+    if not cache_dir or not key:
+        return None
+    path = cache_dir / key[:2] / f"{key}.json"
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None  # absent, or unreadable: recomputed
+
+
+def _memory_share(text: str | None, jobs: int, cores: int) -> str | None:
+    """Each job's Singular processes share the machine's memory with the other jobs'."""
+    if text is not None:
+        return text
+    limit = processes.default_memory_limit(jobs * max(2, cores))
+    return None if limit is None else f"{limit >> 20}M"
