@@ -216,12 +216,39 @@ def _check(result: SpecResult, expected: dict | None) -> SpecResult:
     return result
 
 
+def analyse_one(spec: Path, options: BatchOptions, *, cores: int, memory: str | None,
+                identity: str) -> SpecResult:
+    """One spec of a batch, from the cache or by an ``mmode analyze`` process of its
+    own; its JSON report written to ``out_dir``; compared with its expectations when
+    checking.  ``identity``: Singular's (see :func:`singular_identity`), for the cache."""
+    from .spec import load_spec
+    expected = None
+    if options.check:
+        try:
+            expected = load_spec(spec).expected
+        except SpecError:
+            pass  # the run says why
+    key = cache_key(spec, options, identity) if options.cache_dir else None
+    cached = _cached(options.cache_dir, key)
+    limit = (expected or {}).get("time_limit")
+    if cached is not None and not limit:
+        result = SpecResult(spec, "ok", EXIT_OK, 0.0, report=cached, cached=True)
+    else:
+        result = _run_child(spec, options, cores, memory, limit)
+        if key and result.status == "ok" and result.report is not None:
+            _write_atomically(options.cache_dir / key[:2] / f"{key}.json",
+                              json.dumps(result.report, sort_keys=True))
+    if options.out_dir and result.report is not None:
+        _write_atomically(options.out_dir / f"{spec.stem}.json",
+                          json.dumps(result.report, indent=2, sort_keys=True) + "\n")
+    return _check(result, expected) if options.check else result
+
+
 def run_batch(specs: list[Path], options: BatchOptions,
               on_result=lambda result, done, total: None) -> list[SpecResult]:
     """Analyse every spec; ``on_result`` is called as each one ends (from a worker
     thread, under a lock).  Results come back in the order of ``specs``."""
     from .singular import cpu_count
-    from .spec import load_spec
     jobs = max(1, min(options.jobs, len(specs) or 1))
     cores = max(1, cpu_count() // jobs)
     memory = _memory_share(options.memory_limit, jobs, cores)
@@ -232,28 +259,8 @@ def run_batch(specs: list[Path], options: BatchOptions,
     failure: list[BaseException] = []
     stop = threading.Event()
 
-    def expectations(spec):
-        try:
-            return load_spec(spec).expected
-        except SpecError:
-            return None
-
     def one(spec: Path) -> SpecResult:
-        expected = expectations(spec) if options.check else None
-        key = cache_key(spec, options, identity) if options.cache_dir else None
-        cached = _cached(options.cache_dir, key)
-        limit = (expected or {}).get("time_limit") if options.check else None
-        if cached is not None and not limit:
-            result = SpecResult(spec, "ok", EXIT_OK, 0.0, report=cached, cached=True)
-        else:
-            result = _run_child(spec, options, cores, memory, limit)
-            if key and result.status == "ok" and result.report is not None:
-                _write_atomically(options.cache_dir / key[:2] / f"{key}.json",
-                                  json.dumps(result.report, sort_keys=True))
-        if options.out_dir and result.report is not None:
-            _write_atomically(options.out_dir / f"{spec.stem}.json",
-                              json.dumps(result.report, indent=2, sort_keys=True) + "\n")
-        return _check(result, expected) if options.check else result
+        return analyse_one(spec, options, cores=cores, memory=memory, identity=identity)
 
     def worker():
         while not stop.is_set():
