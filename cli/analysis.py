@@ -993,16 +993,36 @@ def analyze(mechanism: Mechanism, options: Options) -> Report:
     a = Analysis(mechanism, options)
     say = options.progress or (lambda text: None)
     for stage in STAGES:
-        say(f"{STAGE_NAMES[stage.__name__]} ...")
+        name = STAGE_NAMES[stage.__name__]
+        say(f"{name} ...")
         start = time.perf_counter()
+        beating = _heartbeat(say, name, start) if options.progress else None
         try:
             a = stage(a)
         except ResourceLimit as e:
             a.status, a.message = e.status, str(e)
             break
         finally:
-            say(f"{STAGE_NAMES[stage.__name__]}: {time.perf_counter() - start:.2f} s")
+            if beating is not None:
+                beating.set()
+            say(f"{name}: {time.perf_counter() - start:.2f} s")
     return build_report(a)
+
+
+HEARTBEAT_SECONDS = 10.0
+
+
+def _heartbeat(say, name: str, start: float) -> threading.Event:
+    """Every HEARTBEAT_SECONDS of a long stage, a line that it is still running (a
+    person waiting on the Tsai's decomposition saw nothing for a minute)."""
+    done = threading.Event()
+
+    def beat():
+        while not done.wait(HEARTBEAT_SECONDS):
+            say(f"{name}: still running, {time.perf_counter() - start:.0f} s")
+
+    threading.Thread(target=beat, daemon=True).start()
+    return done
 
 
 def build_report(a: Analysis) -> Report:

@@ -203,3 +203,16 @@ def test_the_real_root_counts_stay_inside_the_time_limit():
     assert status == 0
     (mode,) = json.loads(out.getvalue())["modes"]
     assert mode["real_points"] is False  # by hand: the loop cannot close (see the spec)
+
+
+@pytest.mark.singular
+def test_a_long_stage_says_it_is_still_running(monkeypatch, capsys):
+    from mmode import analysis
+    monkeypatch.setattr(analysis, "HEARTBEAT_SECONDS", 0.5)
+    status = run_analyze(SLOW, output_format="json", timeout=1.6, progress=True)
+    assert status == 4
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0] == "mmode: motion modes, singular loci, where modes meet ..."
+    beats = [l for l in lines if l.startswith("mmode: motion modes, singular loci, where "
+                                              "modes meet: still running, ")]
+    assert len(beats) >= 2
