@@ -82,12 +82,13 @@ def summary_of(report: dict) -> dict:
 
 
 def find_specs(paths) -> list[Path]:
-    """The spec files named, and the *.yaml/*.yml files under the folders named, in
-    order and once each."""
+    """The spec files named, and the *.yaml/*.yml files in the folders named (not in
+    their subfolders: mechanisms/sweeps/ holds sweep specs, which are no plain specs),
+    in order and once each."""
     found: list[Path] = []
     for path in map(Path, paths):
         if path.is_dir():
-            found += sorted(p for p in path.rglob("*") if p.suffix in (".yaml", ".yml")
+            found += sorted(p for p in path.iterdir() if p.suffix in (".yaml", ".yml")
                             and p.is_file())
         else:
             found.append(path)

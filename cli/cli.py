@@ -106,20 +106,13 @@ def say(text: str) -> None:
 _progress_line = say
 
 
-def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
-                singular_path=None, decomposition="auto", out=None,
-                multiplicity="auto", progress=False, max_time=None, memory_limit=None) -> int:
-    """What `mmode analyze` does; returns the exit status."""
+def at_the_boundary(work) -> int:
+    """Run work() and turn what it raises into one line on stderr and an exit status:
+    the one place errors become messages (see mmode.errors for the table)."""
     from . import processes
-    out = out or sys.stdout
-    started = time.monotonic()
     try:
         with processes.termination_handlers():
-            return _analyze(spec, out, started, output_format=output_format,
-                            keep_scripts=keep_scripts, timeout=timeout,
-                            singular_path=singular_path, decomposition=decomposition,
-                            multiplicity=multiplicity, progress=progress,
-                            max_time=max_time, memory_limit=memory_limit)
+            return work()
     except SpecError as e:
         for problem in e.problems:
             say(problem)
@@ -143,7 +136,20 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
             traceback.print_exc()
         return EXIT_INTERNAL
     finally:
-        processes.kill_all()  # whatever happened, no Singular outlives the analysis
+        processes.kill_all()  # whatever happened, no Singular outlives the command
+
+
+def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
+                singular_path=None, decomposition="auto", out=None,
+                multiplicity="auto", progress=False, max_time=None, memory_limit=None) -> int:
+    """What `mmode analyze` does; returns the exit status."""
+    out = out or sys.stdout
+    started = time.monotonic()
+    return at_the_boundary(lambda: _analyze(
+        spec, out, started, output_format=output_format, keep_scripts=keep_scripts,
+        timeout=timeout, singular_path=singular_path, decomposition=decomposition,
+        multiplicity=multiplicity, progress=progress, max_time=max_time,
+        memory_limit=memory_limit))
 
 
 def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singular_path,
@@ -288,54 +294,108 @@ def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=
                       timeout=300.0, max_time=None, memory_limit=None, singular_path=None,
                       decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
     """What `mmode batch` and `mmode check` do; returns the exit status."""
-    from . import processes
     from .batch import BatchOptions, default_cache_dir, exit_status, find_specs, run_batch
     from .batch_output import Progress, as_json, table, write_junit
     from .singular import cpu_count
     out = out or sys.stdout
-    try:
-        with processes.termination_handlers():
-            files = find_specs(specs)
-            if not files:
-                raise BadOption("no spec files (*.yaml, *.yml) in " + ", ".join(map(str, specs)))
-            if memory_limit is not None:
-                parse_memory_limit(memory_limit, 1)  # a bad size is said before any run
-            options = BatchOptions(
-                timeout=timeout, max_time=max_time, memory_limit=memory_limit,
-                decomposition=decomposition, multiplicity=multiplicity,
-                singular_path=singular_path, jobs=jobs or cpu_count(),
-                cache_dir=None if no_cache else (cache_dir or default_cache_dir()),
-                out_dir=out_dir, check=check)
-            results = run_batch(files, options, Progress(len(files), quiet=quiet,
-                                                         stream=err))
-            out.write(as_json(results) if output_format == "json" else table(results))
-            if junit:
-                write_junit(junit, results, suite="mmode check" if check else "mmode batch")
-            return exit_status(results)
-    except MmodeError as e:
-        say(e.message())
-        return e.exit_code
-    except KeyboardInterrupt:
-        say("interrupted")
-        return 130
-    except processes.Terminated as e:
-        say(f"terminated by {e}")
-        return 128 + e.signum
-    except OSError as e:  # --out, --junit or the cache cannot be written
-        say(f"cannot write {e.filename}: {e.strerror}")
-        return EXIT_BAD_INPUT
-    finally:
-        processes.kill_all()
+
+    def work():
+        files = find_specs(specs)
+        if not files:
+            raise BadOption("no spec files (*.yaml, *.yml) in " + ", ".join(map(str, specs)))
+        if memory_limit is not None:
+            parse_memory_limit(memory_limit, 1)  # a bad size is said before any run
+        options = BatchOptions(
+            timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+            decomposition=decomposition, multiplicity=multiplicity,
+            singular_path=singular_path, jobs=jobs or cpu_count(),
+            cache_dir=None if no_cache else (cache_dir or default_cache_dir()),
+            out_dir=out_dir, check=check)
+        results = run_batch(files, options, Progress(len(files), quiet=quiet, stream=err))
+        out.write(as_json(results) if output_format == "json" else table(results))
+        if junit:
+            write_junit(junit, results, suite="mmode check" if check else "mmode batch")
+        return exit_status(results)
+
+    return at_the_boundary(_writing(work))
+
+
+def _writing(work):
+    """--out, --junit, the cache or a plot that cannot be written is bad input."""
+    def guarded():
+        try:
+            return work()
+        except OSError as e:
+            raise BadOption(f"cannot write {e.filename}: {e.strerror}") from None
+    return guarded
 
 
 _register_batch_commands()
 
 
 @cli.command()
-def schema():
-    """Print the JSON Schema of mechanism specs."""
-    from .spec import schema_json
-    click.echo(schema_json(), nl=False)
+@click.argument("spec", type=click.Path(dir_okay=False, exists=True, path_type=Path))
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False, path_type=Path),
+              help="Draw modes, singular points and tangential meetings against the "
+                   "first swept parameter into this PNG or SVG file.")
+@click.option("--specs-dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Keep the spec of each combination here [default: a temporary folder].")
+@click.option("--jobs", "-j", type=click.IntRange(min=1), default=None,
+              help="Combinations analysed at once [default: the cores].")
+@click.option("--cache-dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Where finished analyses are kept [default: $XDG_CACHE_HOME/mmode].")
+@click.option("--no-cache", is_flag=True, help="Neither read nor write the cache.")
+@click.option("--format", "output_format", type=click.Choice(["table", "json"]),
+              default="table", show_default=True, help="The table on stdout.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
+@analysis_options
+def sweep(spec, plot_file, specs_dir, jobs, cache_dir, no_cache, output_format, quiet,
+          timeout, max_time, memory_limit, singular_path, decomposition, multiplicity):
+    """Analyse SPEC at every combination of its swept parameters (lists, [1/2, 1, 2],
+    or exact ranges, {from: 1/2, to: 2, step: 1/4}) and show how the modes, their DOF,
+    the singular points and the multiplicities change; the special values, where the
+    c-space differs from the one at most values, are marked.
+
+    Exit status as for batch."""
+    sys.exit(run_sweep_command(
+        spec, plot_file=plot_file, specs_dir=specs_dir, jobs=jobs, cache_dir=cache_dir,
+        no_cache=no_cache, output_format=output_format, quiet=quiet, timeout=timeout,
+        max_time=max_time, memory_limit=memory_limit, singular_path=singular_path,
+        decomposition=decomposition, multiplicity=multiplicity))
+
+
+def run_sweep_command(spec, *, plot_file=None, specs_dir=None, jobs=None, cache_dir=None,
+                      no_cache=False, output_format="table", quiet=False, timeout=300.0,
+                      max_time=None, memory_limit=None, singular_path=None,
+                      decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
+    """What `mmode sweep` does; returns the exit status."""
+    import tempfile
+    from .batch import BatchOptions, default_cache_dir, exit_status
+    from .batch_output import Progress
+    from .singular import cpu_count
+    from .sweep import load_sweep, grid, plot, run_sweep, sweep_json, sweep_table
+    out = out or sys.stdout
+
+    def work():
+        _, axes = load_sweep(spec)  # a bad sweep is said before anything runs
+        if memory_limit is not None:
+            parse_memory_limit(memory_limit, 1)
+        options = BatchOptions(
+            timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+            decomposition=decomposition, multiplicity=multiplicity,
+            singular_path=singular_path, jobs=jobs or cpu_count(),
+            cache_dir=None if no_cache else (cache_dir or default_cache_dir()))
+        progress = Progress(len(grid(axes)), quiet=quiet, stream=err)
+        with tempfile.TemporaryDirectory(prefix="mmode-sweep-") as scratch:
+            axes, points = run_sweep(spec, options, Path(specs_dir or scratch), progress)
+        out.write(sweep_json(axes, points) if output_format == "json"
+                  else sweep_table(axes, points))
+        if plot_file:
+            plot(axes, points, plot_file)
+            say(f"plot written to {plot_file}")
+        return exit_status([p.result for p in points])
+
+    return at_the_boundary(_writing(work))
 
 
 def main():

@@ -151,8 +151,8 @@ def test_folders_give_their_yaml_files_once_each(tmp_path):
     for name in ("b.yaml", "a.yml", "sub/c.yaml", "notes.txt", "schema.json"):
         (tmp_path / name).write_text("")
     assert [p.relative_to(tmp_path).as_posix()
-            for p in find_specs([tmp_path, tmp_path / "b.yaml"])] == ["a.yml", "b.yaml",
-                                                                      "sub/c.yaml"]
+            for p in find_specs([tmp_path, tmp_path / "b.yaml", tmp_path / "sub"])] == [
+        "a.yml", "b.yaml", "sub/c.yaml"]
 
 
 def test_no_spec_in_the_folder_is_bad_input(tmp_path, capsys):

@@ -1,0 +1,68 @@
+"""mmode sweep: grids of exact parameter values, the special values marked."""
+
+import json
+from fractions import Fraction as F
+
+import pytest
+
+from conftest import ROOT
+from mmode.cli import run_sweep_command
+from mmode.errors import SpecError
+from mmode.sweep import grid, load_sweep
+
+EXAMPLE = ROOT / "mechanisms" / "sweeps" / "four-bar-coupler-length.yaml"
+
+
+def test_a_range_is_exact_and_inclusive():
+    _, (axis,) = load_sweep(EXAMPLE)
+    assert axis.name == "l2"
+    assert axis.values == (F(1, 2), F(3, 4), F(1), F(5, 4), F(3, 2), F(7, 4), F(2))
+
+
+def test_lists_and_ranges_make_a_grid(tmp_path):
+    spec = tmp_path / "s.yaml"
+    spec.write_text("name: t\nvariables: [x, y]\nparameters:\n  a: [1, 1/2]\n  b: 3\n"
+                    "  c: {from: 0, to: 0.5, step: 1/4}\nequations: [a*x + c*y - b]\n")
+    document, axes = load_sweep(spec)
+    assert [a.name for a in axes] == ["a", "c"]
+    assert grid(axes) == [{"a": F(1), "c": F(0)}, {"a": F(1), "c": F(1, 4)},
+                          {"a": F(1), "c": F(1, 2)}, {"a": F(1, 2), "c": F(0)},
+                          {"a": F(1, 2), "c": F(1, 4)}, {"a": F(1, 2), "c": F(1, 2)}]
+    assert document["parameters"]["b"] == 3
+
+
+@pytest.mark.parametrize("parameters, message", [
+    ("  l: {from: 1, to: 2, step: 0}", "4:6: parameters.l: a range needs step > 0 and from <= to"),
+    ("  l: {from: 1, to: 2}", "4:6: parameters.l: a range has exactly the keys from, to and step"),
+    ("  l: [1, x]", "4:10: parameters.l[1]: 'x' is not an exact rational (write 1/2, -3, 5/4 "
+                    "or 0.25)"),
+    ("  l: 2", "1:1: parameters: nothing to sweep (give a parameter a list, [1/2, 1], or a "
+               "range, {from: 1/2, to: 2, step: 1/4})"),
+    ("  l: {from: 0, to: 1000, step: 1}", "4:6: parameters.l: more than 400 values"),
+])
+def test_a_bad_sweep_is_one_clear_line(tmp_path, parameters, message):
+    spec = tmp_path / "s.yaml"
+    spec.write_text(f"name: t\nvariables: [x]\nparameters:\n{parameters}\nequations: [l*x]\n")
+    with pytest.raises(SpecError) as e:
+        load_sweep(spec)
+    assert e.value.problems == [f"{spec}:{message}"]
+
+
+@pytest.mark.singular
+def test_the_four_bar_changes_only_at_equal_links(tmp_path, capsys):
+    spec = tmp_path / "sweep.yaml"
+    spec.write_text(EXAMPLE.read_text().replace("{from: 1/2, to: 2, step: 1/4}",
+                                                "[1/2, 1, 3/2]"))
+    plot = tmp_path / "sweep.png"
+    status = run_sweep_command(spec, plot_file=plot, no_cache=True, quiet=True,
+                               output_format="json", specs_dir=tmp_path / "specs")
+    assert status == 0
+    points = json.loads(capsys.readouterr().out)["points"]
+    assert [p["values"]["l2"] for p in points] == ["1/2", "1", "3/2"]
+    # Kapovich-Millson: singular exactly where a signed sum of 1, l2, 1, 1 vanishes (l2 = 1);
+    # the paper: there three modes meeting at three points
+    assert [p["summary"]["singular_points"] for p in points] == [0, 3, 0]
+    assert points[1]["summary"]["modes"] == 3
+    assert [p["special"] for p in points] == [False, True, False]
+    assert plot.read_bytes().startswith(b"\x89PNG") and plot.stat().st_size > 10_000
+    assert len(list((tmp_path / "specs").glob("*.yaml"))) == 3
