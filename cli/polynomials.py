@@ -3,7 +3,10 @@
 No text from a spec reaches Singular as typed: equations are parsed here into
 :class:`Poly` objects (exponent tuple -> Fraction) and re-emitted with
 generated variable names.  The same parser reads the polynomials Singular
-prints back, so only identifiers we generated can come through.
+prints back, so only identifiers we generated can come through; that output
+is trusted but large, so it has limits of its own (:data:`SINGULAR_LIMITS`).
+Every parse is bounded: a :class:`Budget` counts the term operations of
+expansion, weighted by the number of variables and the coefficients' sizes.
 
 sympy would do the algebra too, but importing it costs about 0.7 s, more than
 a whole paper analysis; these few operations are all mmode needs.
@@ -11,7 +14,10 @@ a whole paper analysis; these few operations are all mmode needs.
 
 from __future__ import annotations
 
+import operator
 import re
+import sys
+from dataclasses import dataclass
 from fractions import Fraction
 
 MAX_CHARS = 20000
@@ -22,6 +28,14 @@ MAX_TERMS = 20000
 MAX_PRODUCT = 4_000_000  # term pairs in one multiplication
 MAX_DIGITS = 1000        # of a number literal
 MAX_COEFFICIENT_BITS = 20000
+# Weighted term operations for all the equations of one spec together (see
+# Budget): every spec in mechanisms/ needs under 1,000; 50,000 take 0.3 s at worst.
+MAX_WORK = 50_000
+# Singular's output: no cap on a literal's digits, but on the whole text and on
+# the coefficients, generous multiples of what a spec may give (the library's
+# largest output is 3 kB; reading 1 MiB of dense output takes 3 to 6 s).
+MAX_OUTPUT_CHARS = 1 << 20
+MAX_OUTPUT_COEFFICIENT_BITS = 16 * MAX_COEFFICIENT_BITS
 
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
 _TOKEN = re.compile(r"[ \t\r\n]*(?:(?P<num>[0-9]+(?:\.[0-9]+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
@@ -29,11 +43,125 @@ _TOKEN = re.compile(r"[ \t\r\n]*(?:(?P<num>[0-9]+(?:\.[0-9]+)?)|(?P<name>[A-Za-z
 
 
 class ExprError(ValueError):
-    """A polynomial text that mmode refuses; ``column`` is 1-based or None."""
+    """A polynomial text that mmode refuses; ``column`` is 1-based or None;
+    ``symbol`` is the name when the problem is an undefined symbol."""
 
-    def __init__(self, message: str, column: int | None = None):
+    def __init__(self, message: str, column: int | None = None, symbol: str | None = None):
         super().__init__(message)
         self.column = column
+        self.symbol = symbol
+
+
+def shown(text: str, limit: int = 60) -> str:
+    """``text`` quoted for a one-line message: escaped (no newline or terminal
+    escape sequence gets through) and cut to ``limit`` characters."""
+    if len(text) <= limit:
+        return repr(text)
+    return f"{text[:limit]!r}... ({len(text)} characters)"
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What one parse may take (``None``: no cap of that kind)."""
+
+    chars: int              # of one polynomial (spec) or one ideal (Singular's output)
+    digits: int             # of one number literal
+    exponent: int
+    degree: int | None      # total degree of any intermediate result
+    terms: int | None
+    coefficient_bits: int   # of a numerator or denominator
+    work: int               # a Budget for a whole spec, or one ideal of output
+    scope: str              # how the work limit reads in its message
+
+
+SPEC_LIMITS = Limits(MAX_CHARS, MAX_DIGITS, MAX_EXPONENT, MAX_DEGREE, MAX_TERMS,
+                     MAX_COEFFICIENT_BITS, MAX_WORK, " for all the equations of the spec")
+SINGULAR_LIMITS = Limits(MAX_OUTPUT_CHARS, MAX_OUTPUT_COEFFICIENT_BITS * 30103 // 100000 + 1,
+                         1 << 31, None, None, MAX_OUTPUT_COEFFICIENT_BITS,
+                         4 * MAX_OUTPUT_CHARS, " for one ideal of Singular's output")
+LIMITS = {"spec": SPEC_LIMITS, "singular": SINGULAR_LIMITS}
+
+
+class Budget:
+    """The expansion work a parse may still do, in weighted term operations.
+
+    One unit is about one operation on a term with small coefficients (2 to 6
+    microseconds); many variables and large coefficients cost more units, so
+    that the time of a whole budget stays bounded (see :func:`_unit_cost`), and
+    every operation costs one unit more for itself (a long chain of small ones).
+    """
+
+    def __init__(self, limits: Limits = SPEC_LIMITS):
+        self.units, self.left, self.scope = limits.work, limits.work, limits.scope
+
+    def spend(self, units: int, column: int | None) -> None:
+        self.left -= units + 1
+        if self.left < 0:
+            raise ExprError(f"polynomial too large to expand (more than {self.units} "
+                            f"term operations{self.scope})", column)
+
+
+def _unit_cost(nvars: int, bits_a: int, bits_b: int) -> int:
+    """Units for one operation on two terms: Fraction arithmetic costs about
+    (bits_a * bits_b) / 2^18 microseconds for large coefficients (gcds and
+    products), and a long exponent tuple about 1 unit per 32 variables."""
+    return 1 + nvars // 32 + (bits_a * bits_b >> 18)
+
+
+def _coefficient_bits(c: Fraction) -> int:
+    return max(c.numerator.bit_length(), c.denominator.bit_length())
+
+
+def _max_bits(p: "Poly") -> int:
+    return max(map(_coefficient_bits, p.terms.values()), default=0)
+
+
+def _int_limit() -> int:
+    """Python's cap on int <-> str conversions (0: none); it may be set lower by the user."""
+    get = getattr(sys, "get_int_max_str_digits", None)
+    return get() if get else 0
+
+
+def _int_from_digits(digits: str) -> int:
+    """int(digits) for any length: halves below Python's conversion cap."""
+    limit = _int_limit()
+    if not limit or len(digits) <= limit:
+        return int(digits)
+    half = len(digits) // 2
+    return _int_from_digits(digits[:-half]) * 10 ** half + _int_from_digits(digits[-half:])
+
+
+def _int_text(n: int) -> str:
+    """str(n) for any size (a large Singular coefficient is not an internal error)."""
+    limit = _int_limit()
+    if not limit or n.bit_length() * 30103 // 100000 + 1 <= limit:
+        return str(n)
+    if n < 0:
+        return "-" + _int_text(-n)
+    half = (n.bit_length() * 30103 // 100000) // 2
+    high, low = divmod(n, 10 ** half)
+    return _int_text(high) + _int_text(low).rjust(half, "0")
+
+
+_RATIONAL_TEXT = re.compile(r"(-?)([0-9]+)(?:/([0-9]+)|\.([0-9]+))?\Z")
+
+
+def exact_rational(text: str) -> Fraction:
+    """``-3``, ``5/4`` or ``0.25`` as a Fraction; ValueError if it is none of these,
+    ZeroDivisionError for a zero denominator."""
+    m = _RATIONAL_TEXT.match(text.strip())
+    if not m:
+        raise ValueError(f"{text!r} is not an exact rational")
+    sign, whole, denominator, decimals = m.groups()
+    value = Fraction(_int_from_digits(whole))
+    if denominator is not None:
+        d = _int_from_digits(denominator)
+        if d == 0:
+            raise ZeroDivisionError(f"{text!r} divides by zero")
+        value /= d
+    elif decimals is not None:
+        value += Fraction(_int_from_digits(decimals), 10 ** len(decimals))
+    return -value if sign else value
 
 
 class Poly:
@@ -132,7 +260,9 @@ class Poly:
 
 
 def _fraction_text(c: Fraction) -> str:
-    return str(c.numerator) if c.denominator == 1 else f"{c.numerator}/{c.denominator}"
+    if c.denominator == 1:
+        return _int_text(c.numerator)
+    return f"{_int_text(c.numerator)}/{_int_text(c.denominator)}"
 
 
 def format_poly(p: Poly, names, *, params: int = 0) -> str:
@@ -210,42 +340,47 @@ def to_singular(p: Poly, names) -> str:
 
 
 class _Parser:
-    """Recursive descent over a token whitelist; ``limits`` guards user input
-    (Singular's own output is parsed without the size limits)."""
+    """Recursive descent over a token whitelist, within ``limits``; every term
+    operation is paid for from ``budget`` before it is done."""
 
-    def __init__(self, text: str, symbols: dict, limits: bool = True):
-        self.text = text
-        self.limits = limits
-        self.symbols = symbols  # name -> Poly
-        self.nvars = next(iter(symbols.values())).nvars if symbols else 0
-        self.tokens = self._tokenize(text)
-        self.pos = 0
+    def __init__(self, text: str, variables: dict, constants: dict, nvars: int,
+                 limits: Limits, budget: Budget, symbols: dict):
+        self.text, self.limits, self.budget = text, limits, budget
+        self.variables, self.constants, self.nvars = variables, constants, nvars
+        self.symbols = symbols  # name -> Poly, made once (Polys are never changed in place)
+        self.tokens = self._tokenize(text)  # lazily: Singular's output may be long
+        self.current = next(self.tokens)
 
     def _tokenize(self, text):
-        tokens, i = [], 0
+        i = 0
         while i < len(text):
             m = _TOKEN.match(text, i)
             if not m:
-                rest = text[i:]
-                if rest.strip() == "":
+                blank = _BLANK.match(text, i).end()
+                if blank == len(text):
                     break
-                col = i + len(rest) - len(rest.lstrip()) + 1
-                raise ExprError(f"character {text[col - 1]!r} is not allowed", col)
+                raise ExprError(f"character {text[blank]!r} is not allowed", blank + 1)
             kind = m.lastgroup
-            if kind == "num" and len(m.group(kind)) > MAX_DIGITS:
-                raise ExprError(f"a number with more than {MAX_DIGITS} digits", m.start(kind) + 1)
-            tokens.append((kind, m.group(kind), m.start(kind) + 1))
+            value = m.group(kind)
+            if kind == "num" and len(value) > self.limits.digits:
+                raise ExprError(f"a number with more than {self.limits.digits} digits",
+                                m.start(kind) + 1)
+            yield kind, value, m.start(kind) + 1
             i = m.end()
-        tokens.append(("end", "", len(text) + 1))
-        return tokens
+        yield "end", "", len(text) + 1
 
     def peek(self):
-        return self.tokens[self.pos]
+        return self.current
 
     def take(self):
-        tok = self.tokens[self.pos]
-        self.pos += 1
-        return tok
+        token = self.current
+        if token[0] != "end":
+            self.current = next(self.tokens)
+        return token
+
+    def at_op(self, ops) -> bool:
+        kind, value, _ = self.current
+        return kind == "op" and value in ops
 
     def expect_op(self, op):
         kind, value, col = self.take()
@@ -265,84 +400,132 @@ class _Parser:
         if depth > MAX_DEPTH:
             raise ExprError("expression nested too deeply")
         p = self.term(depth)
-        while self.peek()[0] == "op" and self.peek()[1] in "+-":
-            op = self.take()[1]
+        if not self.at_op(("+", "-")):
+            return p
+        # Summed in place: adding term after term to a new Poly each time is quadratic.
+        out, bits, cap = dict(p.terms), _max_bits(p), self.limits.coefficient_bits
+        while self.at_op(("+", "-")):
+            _, op, col = self.take()
             q = self.term(depth)
-            p = p + q if op == "+" else p - q
-        return p
+            self.budget.spend(len(q.terms) * _unit_cost(self.nvars, bits, _max_bits(q)), col)
+            for e, c in q.terms.items():
+                value = out.get(e, 0) + c if op == "+" else out.get(e, 0) - c
+                size = _coefficient_bits(value)
+                if size > cap:
+                    raise ExprError("a coefficient is too large", col)
+                bits = max(bits, size)
+                out[e] = value
+            if self.limits.terms is not None and len(out) > self.limits.terms:
+                raise ExprError(f"polynomial too large (more than {self.limits.terms} terms)", col)
+        return Poly(self.nvars, out)
 
     def term(self, depth):
         p = self.unary(depth)
-        while self.peek()[0] == "op" and self.peek()[1] in ("*", "/"):
+        while self.at_op(("*", "/")):
             _, op, col = self.take()
             q = self.unary(depth)
             if op == "*":
-                self.check_degree(p.degree() + q.degree(), col)
-                p = self.checked(p * q, col)
-            else:
-                value = q.constant_value()
-                if value is None:
-                    raise ExprError("division by a non-constant is not polynomial", col)
-                if value == 0:
-                    raise ExprError("division by zero", col)
-                p = p.scale(1 / value)
+                p = self.product(p, q, col)
+                continue
+            value = q.constant_value()
+            if value is None:
+                raise ExprError("division by a non-constant is not polynomial", col)
+            if value == 0:
+                raise ExprError("division by zero", col)
+            factor = 1 / value
+            self.budget.spend(len(p.terms) * _unit_cost(self.nvars, _max_bits(p),
+                                                         _coefficient_bits(factor)), col)
+            p = self.checked(p.scale(factor), col)
         return p
 
     def unary(self, depth):
-        negative = False
-        while self.peek()[0] == "op" and self.peek()[1] in "+-":
+        negative, col = False, self.peek()[2]
+        while self.at_op(("+", "-")):
             negative ^= self.take()[1] == "-"
         p = self.power(depth)
-        return -p if negative else p
+        if negative:
+            self.budget.spend(len(p.terms) * _unit_cost(self.nvars, 0, 0), col)
+            return -p
+        return p
 
     def check_degree(self, degree, col):
-        if self.limits and degree > MAX_DEGREE:
-            raise ExprError(f"total degree above {MAX_DEGREE}", col)
+        if self.limits.degree is not None and degree > self.limits.degree:
+            raise ExprError(f"total degree above {self.limits.degree}", col)
 
     def checked(self, p, col):
-        if self.limits:
-            if len(p.terms) > MAX_TERMS:
-                raise ExprError(f"polynomial too large (more than {MAX_TERMS} terms)", col)
-            for c in p.terms.values():
-                if max(c.numerator.bit_length(), c.denominator.bit_length()) > MAX_COEFFICIENT_BITS:
-                    raise ExprError("a coefficient is too large", col)
+        if self.limits.terms is not None and len(p.terms) > self.limits.terms:
+            raise ExprError(f"polynomial too large (more than {self.limits.terms} terms)", col)
+        if _max_bits(p) > self.limits.coefficient_bits:
+            raise ExprError("a coefficient is too large", col)
         return p
+
+    def product(self, p, q, col):
+        """p * q, paid for first: the work is known before it is done."""
+        if len(p.terms) == 1 == len(q.terms):  # monomials: most of Singular's output
+            (e1, c1), = p.terms.items()
+            (e2, c2), = q.terms.items()
+            self.budget.spend(_unit_cost(self.nvars, _coefficient_bits(c1),
+                                         _coefficient_bits(c2)), col)
+            e = tuple(map(operator.add, e1, e2))
+            self.check_degree(sum(e), col)
+            return self.checked(Poly(self.nvars, {e: c1 * c2}), col)
+        self.check_degree(p.degree() + q.degree(), col)
+        self.budget.spend(len(p.terms) * len(q.terms)
+                          * _unit_cost(self.nvars, _max_bits(p), _max_bits(q)), col)
+        return self.checked(p * q, col)
 
     def power(self, depth):
         base = self.atom(depth)
-        kind, value, col = self.peek()
-        if kind == "op" and value in ("^", "**"):
-            self.take()
-            kind, value, col = self.take()
-            if kind != "num" or "." in value:
-                raise ExprError("an exponent must be a non-negative integer", col)
-            k = int(value)
-            if self.limits and k > MAX_EXPONENT:
-                raise ExprError(f"exponent {k} is larger than {MAX_EXPONENT}", col)
-            nxt = self.peek()
-            if nxt[0] == "op" and nxt[1] in ("^", "**"):
-                raise ExprError("write repeated powers with parentheses", nxt[2])
-            self.check_degree(base.degree() * k, col)
-            if self.limits:
-                bits = max((max(c.numerator.bit_length(), c.denominator.bit_length())
-                            for c in base.terms.values()), default=0)
-                if bits * k > MAX_COEFFICIENT_BITS:
-                    raise ExprError("a coefficient is too large", col)
-            return self.checked(base ** k, col)
-        return base
+        if not self.at_op(("^", "**")):
+            return base
+        self.take()
+        kind, value, col = self.take()
+        if kind != "num" or "." in value:
+            raise ExprError("an exponent must be a non-negative integer", col)
+        if len(value) > len(str(self.limits.exponent)) or int(value) > self.limits.exponent:
+            digits = value if len(value) <= 20 else value[:20] + "..."
+            raise ExprError(f"exponent {digits} is larger than {self.limits.exponent}", col)
+        k = int(value)
+        if self.at_op(("^", "**")):
+            raise ExprError("write repeated powers with parentheses", self.peek()[2])
+        self.check_degree(base.degree() * k, col)
+        if _max_bits(base) * k > self.limits.coefficient_bits:
+            raise ExprError("a coefficient is too large", col)
+        if len(base.terms) == 1:  # a monomial: no squaring needed
+            self.budget.spend(_unit_cost(self.nvars, _max_bits(base), _max_bits(base)), col)
+            (e, c), = base.terms.items()
+            return Poly(self.nvars, {tuple(x * k for x in e): c ** k})
+        result, square = Poly.const(self.nvars, 1), base
+        first = True
+        while k:  # by squaring, each product paid for
+            if k & 1:
+                result = square if first else self.product(result, square, col)
+                first = False
+            k >>= 1
+            if k:
+                square = self.product(square, square, col)
+        return result
 
     def atom(self, depth):
         kind, value, col = self.take()
         if kind == "num":
-            return Poly.const(self.nvars, Fraction(value))
+            self.budget.spend(0, col)
+            return Poly.const(self.nvars, exact_rational(value))
         if kind == "name":
-            nxt = self.peek()
-            if nxt[0] == "op" and nxt[1] == "(":
-                raise ExprError(f"'{value}(...)' is not a polynomial term "
+            name = value if len(value) <= 40 else value[:40] + "..."
+            if self.at_op(("(",)):
+                raise ExprError(f"'{name}(...)' is not a polynomial term "
                                 "(only + - * / ^ and parentheses)", col)
-            if value not in self.symbols:
-                raise ExprError(f"undefined symbol '{value}'", col)
-            return self.symbols[value]
+            p = self.symbols.get(value)
+            if p is None:
+                if value in self.constants:
+                    p = Poly.const(self.nvars, self.constants[value])
+                elif value in self.variables:
+                    p = Poly.var(self.nvars, self.variables[value])
+                else:
+                    raise ExprError(f"undefined symbol '{name}'", col, symbol=value)
+                self.symbols[value] = p
+            return p
         if kind == "op" and value == "(":
             p = self.expr(depth + 1)
             self.expect_op(")")
@@ -350,38 +533,62 @@ class _Parser:
         raise ExprError(f"unexpected {value or 'end of text'!r}", col)
 
 
+_BLANK = re.compile(r"[ \t\r\n]*")
+
+
 def parse_polynomial(text: str, variables, constants: dict | None = None, *,
-                     limits: bool = True) -> Poly:
+                     source: str = "spec", budget: Budget | None = None) -> Poly:
     """Parse ``text`` into a Poly in ``variables``; ``constants`` are exact values.
 
-    An optional single ``=`` means left side minus right side.  ``limits=False``
-    is for Singular's output, which may legitimately exceed the input caps.
+    An optional single ``=`` means left side minus right side.  ``source`` picks
+    the limits: ``"spec"`` (user input) or ``"singular"`` (Singular's output, see
+    :func:`parse_ideal`).  Pass one ``budget`` to every equation of a spec so that
+    their expansion work is bounded together.
     """
-    if limits and len(text) > MAX_CHARS:
-        raise ExprError(f"polynomial text longer than {MAX_CHARS} characters")
-    n = len(variables)
-    symbols = {name: Poly.var(n, i) for i, name in enumerate(variables)}
-    for name, value in (constants or {}).items():
-        symbols[name] = Poly.const(n, value)
-    if not symbols:
-        symbols = {"": Poly.const(0, 0)}
+    limits = LIMITS[source]
+    if len(text) > limits.chars:
+        raise ExprError(f"polynomial text longer than {limits.chars} characters")
+    budget = budget or Budget(limits)
+    names = {name: i for i, name in enumerate(variables)}
+    constants = {k: Fraction(v) for k, v in (constants or {}).items()}
     sides = text.split("=")
     if len(sides) > 2:
         raise ExprError("at most one '=' is allowed", text.index("=", text.index("=") + 1) + 1)
-    p = _Parser(sides[0], symbols, limits).parse()
+
+    symbols: dict = {}
+
+    def side(part):
+        return _Parser(part, names, constants, len(variables), limits, budget, symbols).parse()
+
+    p = side(sides[0])
     if len(sides) == 2:
         offset = len(sides[0]) + 1
         try:
-            p = p - _Parser(sides[1], symbols, limits).parse()
+            right = side(sides[1])
         except ExprError as e:
-            raise ExprError(str(e), None if e.column is None else e.column + offset) from None
+            raise ExprError(str(e), None if e.column is None else e.column + offset,
+                            e.symbol) from None
+        budget.spend(len(right.terms) * _unit_cost(len(variables), 0, 0), offset)
+        p = p - right
     return p
 
 
-def parse_ideal(text: str, variables, constants: dict | None = None) -> list[Poly]:
-    """Parse Singular's comma-separated ``string(ideal)`` output."""
+def parse_ideal(text: str, variables, constants: dict | None = None, *,
+                source: str = "singular") -> list[Poly]:
+    """Parse a comma-separated ideal, by default Singular's ``string(ideal)`` output.
+
+    ``source="singular"`` is for Singular's own output, which is trusted and may
+    legitimately exceed the input caps (a Groebner basis's coefficients grow): no
+    cap on a literal's digits or on exponents, but the whole text, each
+    coefficient and the work are bounded (:data:`SINGULAR_LIMITS`).
+    ``source="spec"`` applies the input limits.
+    """
+    limits = LIMITS[source]
     text = text.strip()
     if not text:
         return []
-    return [parse_polynomial(part, variables, constants, limits=False)
+    if len(text) > limits.chars:
+        raise ExprError(f"polynomial text longer than {limits.chars} characters")
+    budget = Budget(limits)
+    return [parse_polynomial(part, variables, constants, source=source, budget=budget)
             for part in text.split(",")]
