@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import re
+import unicodedata
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -17,11 +18,17 @@ import yaml
 
 from .errors import SpecError
 from .linkage import loop_equations
-from .polynomials import IDENTIFIER, ExprError, Poly, format_poly, parse_polynomial
+from .polynomials import (IDENTIFIER, Budget, ExprError, Poly, exact_rational, format_poly,
+                          parse_polynomial, shown)
 
-MAX_SPEC_BYTES = 1 << 20
+MAX_SPEC_BYTES = 256 << 10  # PyYAML reads about 1 MB/s at worst (blank lines, comments)
 MAX_VARIABLES = 200
 MAX_EQUATIONS = 500
+# PyYAML in Python takes about 50 us a node: 5,000 nodes (the largest spec in
+# mechanisms/ has 333) keep reading any spec well under a second.
+MAX_YAML_NODES = 5_000
+MAX_YAML_DEPTH = 32
+MAX_EQUATION_TEXT = 100_000  # characters of all the equations together
 
 _NAME = IDENTIFIER.pattern.rstrip("\\Z")
 _RATIONAL = r"-?[0-9]{1,1000}(/[0-9]{1,1000}|\.[0-9]{1,1000})?"
@@ -87,7 +94,7 @@ SPEC_SCHEMA = {
             "description": "Names of the unknowns (cos/sin of joint angles, positions, ...).",
         },
         "angles": {
-            "type": "array",
+            "type": "array", "maxItems": MAX_VARIABLES,
             "items": {"type": "array", "minItems": 2, "maxItems": 2,
                       "items": {"type": "string", "pattern": f"^{_NAME}$"}},
             "description": "[c, s] pairs; each adds the equation c^2 + s^2 - 1.",
@@ -150,14 +157,77 @@ class Mechanism:
 
 
 class _SpecLoader(yaml.SafeLoader):
-    """A safe loader that refuses aliases (no alias bombs) and duplicate keys."""
+    """A safe loader that refuses aliases (no alias bombs), explicit tags (a spec
+    has no use for them, and they would be silently ignored), duplicate anchors,
+    and documents too large or too deep to be a spec."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self.keys, self.nodes, self.tagged = (), 0, []
 
     def compose_node(self, parent, index):
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
+        event = self.peek_event()
+        keys = self.keys
+        if isinstance(parent, yaml.SequenceNode):
+            keys += (index,)
+        elif isinstance(index, yaml.ScalarNode):  # the value of that key
+            keys += (index.value,)
+        if isinstance(event, yaml.AliasEvent):
             raise yaml.MarkedYAMLError(None, None, "YAML aliases (*name) are not allowed in a spec",
                                        event.start_mark)
-        return super().compose_node(parent, index)
+        if event.tag is not None:  # reported after the problems the value has
+            self.tagged.append((event.start_mark, keys))
+        if event.anchor is not None and event.anchor in self.anchors:
+            anchor = event.anchor if len(event.anchor) <= 40 else event.anchor[:40] + "..."
+            raise yaml.MarkedYAMLError(None, None, f"duplicate YAML anchor &{anchor}",
+                                       event.start_mark)
+        self.nodes += 1
+        if self.nodes > MAX_YAML_NODES:
+            raise yaml.MarkedYAMLError(None, None, f"the spec has more than {MAX_YAML_NODES} "
+                                       "YAML values", event.start_mark)
+        if len(keys) > MAX_YAML_DEPTH:
+            raise yaml.MarkedYAMLError(None, None, "the document is nested too deeply "
+                                       f"(more than {MAX_YAML_DEPTH} levels)", event.start_mark)
+        outer, self.keys = self.keys, keys
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self.keys = outer
+
+
+def _line_column(text: str, position: int) -> tuple[int, int]:
+    """1-based line and column of a character, counted as PyYAML's marks count them."""
+    before = text[:position]
+    breaks = list(re.finditer(r"\r\n|[\n\r\x85\u2028\u2029]", before))
+    start = breaks[-1].end() if breaks else 0
+    return len(breaks) + 1, position - start - before.count("\ufeff", start) + 1
+
+
+def _compose(text: str, filename: str):
+    """The YAML node tree of a spec and the problems of its explicit tags, or
+    SpecError with one line ``FILE:LINE:COL: ...``."""
+    loader = None
+    try:
+        loader = _SpecLoader(text)
+        root = loader.get_single_node()
+        return root, [f"{filename}:{mark.line + 1}:{mark.column + 1}: {_key(keys)}: "
+                      "YAML tags are not allowed in a spec" for mark, keys in loader.tagged]
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark or loader
+        problem = f"{filename}:{mark.line + 1}:{mark.column + 1}: YAML error: {e.problem or e.context}"
+    except yaml.reader.ReaderError as e:
+        line, column = _line_column(text, e.position)
+        kind = "control character" if unicodedata.category(chr(e.character)) == "Cc" else "character"
+        problem = (f"{filename}:{line}:{column}: YAML error: {kind} U+{e.character:04X} is not "
+                   "allowed in a spec")
+    except (yaml.YAMLError, RecursionError) as e:
+        where = f"{loader.line + 1}:{loader.column + 1}" if loader else "1:1"
+        what = "the document is nested too deeply" if isinstance(e, RecursionError) else e
+        problem = f"{filename}:{where}: YAML error: {what}"
+    finally:
+        if loader is not None:
+            loader.dispose()
+    raise SpecError([" ".join(problem.split())])  # one line, whatever PyYAML wrote
 
 
 def _at(path_: str, node) -> str:
@@ -168,7 +238,12 @@ def _at(path_: str, node) -> str:
 def _key(keys) -> str:
     out = ""
     for k in keys:
-        out += f"[{k}]" if isinstance(k, int) else (f".{k}" if out else str(k))
+        if isinstance(k, int):
+            out += f"[{k}]"
+            continue
+        if not (isinstance(k, str) and k.isascii() and k.isprintable() and 0 < len(k) <= 40):
+            k = shown(k)  # no newline, escape sequence or page-long key in a message
+        out += f".{k}" if out else k
     return out or "(top level)"
 
 
@@ -178,10 +253,10 @@ _TYPE_NAMES = {"object": "a mapping", "array": "a list", "string": "a string",
 
 _CONSTRUCTOR = yaml.SafeLoader("")
 _PATTERN_HINTS = {
-    f"^{_NAME}$": ("{!r} is not a valid name (a letter, then letters, digits or _, "
+    f"^{_NAME}$": ("{} is not a valid name (a letter, then letters, digits or _, "
                    "at most 32 characters)"),
-    f"^{_RATIONAL}$": "{!r} is not an exact rational (write 1/2, -3, 5/4 or 0.25)",
-    f"^{_BODY}$": ("{!r} is not a valid body name (a letter, then letters, digits or _, "
+    f"^{_RATIONAL}$": "{} is not an exact rational (write 1/2, -3, 5/4 or 0.25)",
+    f"^{_BODY}$": ("{} is not a valid body name (a letter, then letters, digits or _, "
                    "at most 30 characters)"),
 }
 
@@ -224,15 +299,19 @@ class _Validator:
         if kind in ("string", "number") or (kind == "integer" and "pattern" in schema):
             value = node.value
         else:
-            try:
-                value = _CONSTRUCTOR.construct_object(node)
-            except (ValueError, KeyError, yaml.YAMLError):
-                self.error(node, keys, f"{node.value!r} is not {_TYPE_NAMES.get(kind, kind)}")
+            value = None
+            if len(node.value) <= 100:  # a long 1:2:3... integer takes quadratic time
+                try:
+                    value = _CONSTRUCTOR.yaml_constructors[node.tag](_CONSTRUCTOR, node)
+                except (ValueError, KeyError, IndexError, yaml.YAMLError):  # !!int "" is an IndexError
+                    pass
+            if value is None:
+                self.error(node, keys, f"{shown(node.value)} is not {_TYPE_NAMES.get(kind, kind)}")
                 return None
         pattern = schema.get("pattern")
         if pattern and not re.fullmatch(pattern, str(value)):
-            self.error(node, keys, _PATTERN_HINTS.get(pattern, "{!r} is not valid here")
-                       .format(str(value)))
+            self.error(node, keys, _PATTERN_HINTS.get(pattern, "{} is not valid here")
+                       .format(shown(str(value))))
             return None
         return value
 
@@ -251,7 +330,7 @@ class _Validator:
             seen[k] = knode
             names = schema.get("propertyNames")
             if names and not re.fullmatch(names["pattern"], k):
-                self.error(knode, keys + (k,), _PATTERN_HINTS[names["pattern"]].format(k))
+                self.error(knode, keys + (k,), _PATTERN_HINTS[names["pattern"]].format(shown(k)))
                 continue
             if k in props:
                 out[k] = self.validate(vnode, props[k], keys + (k,))
@@ -276,14 +355,27 @@ class _Validator:
         return [self.validate(item, sub, keys + (i,)) for i, item in enumerate(items)]
 
 
-def _find(node, keys):
-    """The YAML node at a key path (for marks of semantic errors)."""
-    for k in keys:
-        if isinstance(node, yaml.MappingNode):
-            node = next((v for kn, v in node.value if kn.value == k), node)
-        elif isinstance(node, yaml.SequenceNode) and isinstance(k, int) and k < len(node.value):
-            node = node.value[k]
-    return node
+class _Locator:
+    """The YAML node at a key path (for marks of semantic errors); each mapping
+    is indexed once, so that thousands of problems do not take quadratic time."""
+
+    def __init__(self, root):
+        self.root, self.tables = root, {}
+
+    def find(self, keys):
+        node = self.root
+        for k in keys:
+            if isinstance(node, yaml.MappingNode):
+                table = self.tables.get(id(node))
+                if table is None:
+                    table = self.tables[id(node)] = {}
+                    for kn, v in node.value:
+                        if isinstance(kn, yaml.ScalarNode):
+                            table.setdefault(kn.value, v)
+                node = table.get(k, node)
+            elif isinstance(node, yaml.SequenceNode) and isinstance(k, int) and k < len(node.value):
+                node = node.value[k]
+        return node
 
 
 def load_spec(path) -> Mechanism:
@@ -298,22 +390,30 @@ def load_spec(path) -> Mechanism:
         raise SpecError([f"{name}: the spec is larger than {MAX_SPEC_BYTES} bytes"])
     try:
         text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise SpecError([f"{name}: the spec is not UTF-8 text"]) from None
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        line_start = data.rfind(b"\n", 0, e.start) + 1
+        column = len(data[line_start:e.start].decode("utf-8", "replace")) + 1
+        raise SpecError([f"{name}:{line}:{column}: the spec is not UTF-8 text "
+                         f"(byte 0x{data[e.start]:02X})"]) from None
     return parse_spec_text(text, name)
 
 
 def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
+    """Validate and parse spec text; raise SpecError listing every problem."""
+    if len(text) > MAX_SPEC_BYTES:
+        raise SpecError([f"{filename}: the spec is larger than {MAX_SPEC_BYTES} bytes"])
+    root, tag_problems = _compose(text, filename)
     try:
-        root = yaml.compose(text, Loader=_SpecLoader)
-    except RecursionError:
-        raise SpecError([f"{filename}: YAML error: the document is nested too deeply"]) from None
-    except yaml.MarkedYAMLError as e:
-        mark = e.problem_mark or e.context_mark
-        where = f"{filename}:{mark.line + 1}:{mark.column + 1}" if mark else filename
-        raise SpecError([f"{where}: YAML error: {e.problem or e.context}"]) from None
-    except yaml.YAMLError as e:
-        raise SpecError([f"{filename}: YAML error: {e}"]) from None
+        mechanism = _parse_tree(root, filename)
+    except SpecError as e:
+        raise SpecError(e.problems + tag_problems) from None
+    if tag_problems:
+        raise SpecError(tag_problems)
+    return mechanism
+
+
+def _parse_tree(root, filename: str) -> Mechanism:
     if root is None:
         raise SpecError([f"{filename}: the spec is empty"])
     v = _Validator(filename)
@@ -321,8 +421,10 @@ def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
     if raw is None:
         raise SpecError(v.problems)
 
+    locate = _Locator(root).find
+
     def err(keys, message):
-        v.error(_find(root, keys), keys, message)
+        v.error(locate(keys), keys, message)
 
     linkage = raw.get("planar_linkage")
     if "planar_linkage" in raw:
@@ -332,7 +434,7 @@ def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
         if v.problems or linkage is None:
             raise SpecError(v.problems)
         try:
-            raw["variables"], raw["angles"], generated = loop_equations(linkage)
+            raw["variables"], raw["angles"], generated = loop_equations(linkage, MAX_VARIABLES)
         except ValueError as e:
             for problem in e.args[0]:
                 err(problem.keys, problem.message)
@@ -354,16 +456,22 @@ def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
         seen.add(n)
 
     parameters: dict[str, Fraction] = {}
+    refused: set[str] = set()  # parameters already reported: not "undefined" in equations too
     for pname, pvalue in (raw.get("parameters") or {}).items():
         if pvalue is None:
+            refused.add(pname)
             continue
         if pname in seen:
             err(("parameters", pname), f"'{pname}' is already a variable")
             continue
         try:
-            parameters[pname] = Fraction(str(pvalue))
-        except (ValueError, ZeroDivisionError):
-            err(("parameters", pname), f"{pvalue!r} is not an exact rational")
+            parameters[pname] = exact_rational(str(pvalue))
+        except ZeroDivisionError:
+            err(("parameters", pname), f"{shown(str(pvalue))} divides by zero")
+            refused.add(pname)
+        except ValueError:
+            err(("parameters", pname), f"{shown(str(pvalue))} is not an exact rational")
+            refused.add(pname)
 
     angles = []
     for i, pair in enumerate(raw.get("angles") or []):
@@ -380,16 +488,24 @@ def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
     if generated:
         equations = list(generated)
         texts = [format_poly(p, variables) for p in generated]
+    budget, length = Budget(), 0  # for all the equations together
     for i, eq in enumerate(raw.get("equations") or [] if variables_ok and not generated else []):
         if eq is None:
             continue
+        length += len(eq)
+        if length > MAX_EQUATION_TEXT:
+            err(("equations", i), f"the equations are longer than {MAX_EQUATION_TEXT} "
+                                  "characters in total")
+            break
         try:
-            p = parse_polynomial(eq, variables, parameters)
+            p = parse_polynomial(eq, variables, parameters, budget=budget)
         except ExprError as e:
-            node = _find(root, ("equations", i))
-            where = _at(filename, node)
+            if e.symbol in refused:
+                continue
             col = f" (column {e.column} of the equation)" if e.column else ""
-            v.problems.append(f"{where}: equations[{i}]: {e}{col}")
+            v.problems.append(f"{_at(filename, locate(('equations', i)))}: equations[{i}]: {e}{col}")
+            if budget.left < 0:
+                break  # every later equation would say the same
             continue
         if p.is_zero():
             err(("equations", i), "the equation is identically zero")

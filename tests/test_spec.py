@@ -1,5 +1,6 @@
 """Spec validation: one clear line per problem, with file:line:col, all at once."""
 
+import time
 from fractions import Fraction
 
 import pytest
@@ -37,6 +38,14 @@ def problems(name):
         "F:2:16: variables[1]: '2y' is not a valid name (a letter, then letters, digits or _, "
         "at most 32 characters)",
         "F:4:6: parameters.r: 'one half' is not an exact rational (write 1/2, -3, 5/4 or 0.25)",
+    ]),
+    ("nul-character.yaml", ["F:3:17: YAML error: control character U+0000 is not allowed in a spec"]),
+    ("yaml-tags.yaml", [
+        "F:1:7: name: must be a string",
+        "F:3:13: equations[0]: must be a string",
+        "F:1:7: name: YAML tags are not allowed in a spec",
+        "F:2:12: variables: YAML tags are not allowed in a spec",
+        "F:3:13: equations[0]: YAML tags are not allowed in a spec",
     ]),
 ])
 def test_bad_spec_messages(fixture, expected):
@@ -157,3 +166,115 @@ def test_schema_and_semantic_problems_together():
         "t.yaml:3:25: angles[2][1]: undefined variable 'w'",
         "t.yaml:4:13: equations[0]: undefined symbol 'z' (column 5 of the equation)",
     ]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # a character PyYAML refuses: one line with line and column, not a byte position
+    ("name: t\nvariables: [x]\nequations: [x]\nfoo: \x00\n",
+     "t.yaml:4:6: YAML error: control character U+0000 is not allowed in a spec"),
+    ("name: t\x07\nvariables: [x]\nequations: [x]\n",
+     "t.yaml:1:8: YAML error: control character U+0007 is not allowed in a spec"),
+    ("name: t\r\nvariables: [x]\r\nequations: [x\x1b]\r\n",
+     "t.yaml:3:14: YAML error: control character U+001B is not allowed in a spec"),
+    ("\ufeffname: t\x9b\nvariables: [x]\nequations: [x]\n",  # PyYAML counts no column for a BOM
+     "t.yaml:1:8: YAML error: control character U+009B is not allowed in a spec"),
+    ("name: t\x85variables: [\x00]\nequations: [x]\n",  # NEL is a line break in YAML 1.1
+     "t.yaml:2:13: YAML error: control character U+0000 is not allowed in a spec"),
+    ("name: t\nvariables: [x]\nequations: [x]\ndescription: \ufffe\n",
+     "t.yaml:4:14: YAML error: character U+FFFE is not allowed in a spec"),
+    # every explicit tag, whatever its value
+    ("name: !!str t\nvariables: [x]\nequations: [x]\n",
+     "t.yaml:1:7: name: YAML tags are not allowed in a spec"),
+    ("name: ! t\nvariables: [x]\nequations: [x]\n",
+     "t.yaml:1:7: name: YAML tags are not allowed in a spec"),
+    ("--- !!map\nname: t\nvariables: [x]\nequations: [x]\n",
+     "t.yaml:1:5: (top level): YAML tags are not allowed in a spec"),
+    # other YAML errors: one line each, with line and column
+    ("name: t\nvariables: [x]\nequations: " + "[" * 2000 + "]" * 2000 + "\n",
+     "t.yaml:3:44: YAML error: the document is nested too deeply (more than 32 levels)"),
+    ("name: &a t\nsource: &a u\nvariables: [x]\nequations: [x]\n",
+     "t.yaml:2:9: YAML error: duplicate YAML anchor &a"),
+    ('name: t\nvariables: [x]\nequations: [x]\n"a\\nb\\e[2J": 1\n',
+     "t.yaml:4:1: 'a\\nb\\x1b[2J': unknown key (known keys: name, description, source, "
+     "variables, angles, parameters, equations, planar_linkage, expected)"),
+])
+def test_yaml_problems_are_one_line_with_line_and_column(text, expected):
+    assert text_problems(text)[0] == expected
+
+
+@pytest.mark.parametrize("line, problem", [
+    ("name: !!python/object/apply:os.system ['touch pwned']", "t.yaml:1:7: name: must be a string"),
+    ("description: !!binary aGVsbG8=", "t.yaml:1:14: description: must be a string"),
+    ("parameters: {r: !foo 1}", "t.yaml:1:17: parameters.r: must be an integer or a number or a string"),
+    ("expected: {modes: !!int ''}", "t.yaml:1:19: expected.modes: '' is not an integer"),  # IndexError
+])
+def test_tagged_values_are_refused_after_their_other_problems(line, problem):
+    text = line + ("\n" if line.startswith("name:") else "\nname: t\n") + "variables: [x]\nequations: [x]\n"
+    where, key = problem.split(": ")[:2]
+    assert text_problems(text) == [problem, f"{where}: {key}: YAML tags are not allowed in a spec"]
+
+
+def test_a_file_that_is_not_utf8_says_where(tmp_path):
+    spec = tmp_path / "latin1.yaml"
+    spec.write_bytes(b"name: t\nsource: Universit\xe9\nvariables: [x]\nequations: [x]\n")
+    with pytest.raises(SpecError) as e:
+        load_spec(spec)
+    assert e.value.problems == [f"{spec}:2:18: the spec is not UTF-8 text (byte 0xE9)"]
+
+
+def test_cli_reports_a_control_character_on_one_line(capsys):
+    status = run_analyze(FIXTURES / "nul-character.yaml")
+    err = capsys.readouterr().err
+    assert status == EXIT_BAD_INPUT
+    assert err == (f"mmode: {FIXTURES / 'nul-character.yaml'}:3:17: YAML error: control "
+                   "character U+0000 is not allowed in a spec\n")
+
+
+def test_parameters_that_divide_by_zero():
+    text = "name: t\nvariables: [x]\nparameters: {r: 1/0, k: 0/0}\nequations: [x - r*k]\n"
+    assert text_problems(text) == [  # and no "undefined symbol 'r'" after them
+        "t.yaml:3:17: parameters.r: '1/0' divides by zero",
+        "t.yaml:3:25: parameters.k: '0/0' divides by zero",
+    ]
+
+
+TOO_LARGE = ("polynomial too large to expand (more than 50000 term operations for all the "
+             "equations of the spec)")
+
+
+def test_expansion_work_is_bounded_for_the_whole_spec():
+    one = "name: t\nvariables: [x, y]\nequations: ['(x+y+1)^61*(x+y+1)^61 - x']\n"
+    assert text_problems(one) == [f"t.yaml:3:13: equations[0]: {TOO_LARGE} (column 9 of the equation)"]
+    # each needs 22,017 units: any two are fine, the third is refused, and only it
+    three = "name: t\nvariables: [x, y]\nequations:\n" + "  - (x+y+1)^30 - x\n" * 3
+    assert text_problems(three) == [f"t.yaml:6:5: equations[2]: {TOO_LARGE} (column 9 of the equation)"]
+    assert len(parse_spec_text(three.replace("  - (x+y+1)^30 - x\n", "", 1)).equations) == 2
+
+
+@pytest.mark.parametrize("text, expected", [
+    # each of these used to be read, or to run for seconds
+    ("name: t\nvariables: [x]\nequations: [x]\nexpected: {mode_dimensions: [" + "1, " * 5000 + "1]}\n",
+     "t.yaml:4:14991: YAML error: the spec has more than 5000 YAML values"),  # item 4,988
+    ("name: t\nvariables: [x]\nequations: [x]\n" + "\n" * (256 << 10),
+     "t.yaml: the spec is larger than 262144 bytes"),
+    ("name: t\nvariables: [x]\nequations:\n" + ("  - 'x" + " " * 19000 + "'\n") * 6,
+     "t.yaml:9:5: equations[5]: the equations are longer than 100000 characters in total"),
+    ("name: t\nvariables: [x]\nequations: [x]\nexpected: {modes: 1" + ":11" * 100 + "}\n",
+     "t.yaml:4:19: expected.modes: '1:11:11:11:11:11:11:11:11:11:11:11:11:11:11:11:11:11:11:11:1'"
+     "... (301 characters) is not an integer"),
+    ("name: t\nvariables: [x, y]\nangles: [" + "[x, y], " * 200 + "[x, y]]\nequations: [x]\n",
+     "t.yaml:3:9: angles: has more than 200 items"),
+])
+def test_large_specs_are_refused_fast(text, expected):
+    start = time.perf_counter()
+    assert text_problems(text)[0] == expected
+    assert time.perf_counter() - start < 1.0
+
+
+def test_every_library_and_golden_spec_is_read_fast():
+    paths = sorted((ROOT / "mechanisms").glob("*.yaml")) + sorted((ROOT / "tests" / "golden").glob("*/spec.yaml"))
+    assert len(paths) > 25
+    for path in paths:
+        start = time.perf_counter()
+        load_spec(path)
+        assert time.perf_counter() - start < 0.25, path
