@@ -259,7 +259,8 @@ class Poly:
         return total
 
 
-def _fraction_text(c: Fraction) -> str:
+def fraction_text(c: Fraction) -> str:
+    """``3`` or ``-1/2``, for any size (str() stops at 4,300 digits)."""
     if c.denominator == 1:
         return _int_text(c.numerator)
     return f"{_int_text(c.numerator)}/{_int_text(c.denominator)}"
@@ -316,9 +317,9 @@ def _format_plain(p: Poly, names, times: str = "*", power: str = "^",
         if monomial and mag == 1:
             body = monomial
         elif monomial:
-            body = f"{_fraction_text(mag)}{times}{monomial}"
+            body = f"{fraction_text(mag)}{times}{monomial}"
         else:
-            body = _fraction_text(mag)
+            body = fraction_text(mag)
         parts.append((sign, body))
     sep = " " if spaced else ""
     text = ("-" if parts[0][0] == "-" else "") + parts[0][1]
@@ -333,7 +334,7 @@ def to_singular(p: Poly, names) -> str:
         return "0"
     out = []
     for e, c in p.sorted_terms():
-        factors = [f"({_fraction_text(c)})"]
+        factors = [f"({fraction_text(c)})"]
         factors += [n if k == 1 else f"{n}^{k}" for n, k in zip(names, e) if k]
         out.append("*".join(factors))
     return "+".join(out)

@@ -3,8 +3,8 @@ from fractions import Fraction
 
 import pytest
 
-from mmode.polynomials import (MAX_OUTPUT_CHARS, Budget, ExprError, format_poly, parse_ideal,
-                               parse_polynomial, to_singular)
+from mmode.polynomials import (MAX_OUTPUT_CHARS, Budget, ExprError, format_poly, fraction_text,
+                               parse_ideal, parse_polynomial, to_singular)
 
 V = ["x", "y"]
 
@@ -146,3 +146,4 @@ def test_coefficients_beyond_pythons_digit_limit_are_written_out():
     assert text == "(1" + "0" * 4736 + ")*v1+(-1)"
     assert format_poly(poly, V) == "1" + "0" * 4736 + "*x - 1"
     assert parse_ideal(text, ["v1", "v2"]) == [poly]
+    assert fraction_text(Fraction(-10 ** 5000, 3)) == "-1" + "0" * 5000 + "/3"
