@@ -104,8 +104,9 @@ class Budget:
 def _unit_cost(nvars: int, bits_a: int, bits_b: int) -> int:
     """Units for one operation on two terms: Fraction arithmetic costs about
     (bits_a * bits_b) / 2^18 microseconds for large coefficients (gcds and
-    products), and a long exponent tuple about 1 unit per 32 variables."""
-    return 1 + nvars // 32 + (bits_a * bits_b >> 18)
+    products), and a long exponent tuple about 1 unit per 64 variables
+    (measured: 1.5 to 3.5 microseconds a unit for 2 to 200 variables)."""
+    return 1 + nvars // 64 + (bits_a * bits_b >> 18)
 
 
 def _coefficient_bits(c: Fraction) -> int:
@@ -399,7 +400,8 @@ class _Parser:
 
     def expr(self, depth):
         if depth > MAX_DEPTH:
-            raise ExprError("expression nested too deeply")
+            raise ExprError(f"expression nested too deeply (more than {MAX_DEPTH} parentheses)",
+                            self.peek()[2])
         p = self.term(depth)
         if not self.at_op(("+", "-")):
             return p

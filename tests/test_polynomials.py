@@ -80,6 +80,13 @@ def test_rejected_with_a_short_message(text, message):
     assert str(e.value) == message
 
 
+def test_deep_nesting_says_where():
+    with pytest.raises(ExprError) as e:
+        p("(" * 70 + "x" + ")" * 70)
+    assert str(e.value) == "expression nested too deeply (more than 60 parentheses)"
+    assert e.value.column == 62  # inside the 61st
+
+
 def test_expansion_over_the_budget_is_refused_at_once():
     # 30 characters under every other cap; expanding it took about 164 s
     start = time.perf_counter()
