@@ -49,7 +49,8 @@ def loop_equations(spec: dict, max_variables: int = 200):
                                        "this body is not connected to the ground"))
     for k in unguided:
         problems.append(LinkageProblem(_ROOT + ("prismatic", k, "guide"),
-                                       f"unknown or unconnected guide '{sliders[k]['guide']}'"))
+                                       f"the guide '{sliders[k]['guide']}' is not connected "
+                                       "to the ground"))
     if problems:
         raise ValueError(problems)
     out = [p for pair in equations for p in pair if not p.is_zero()]

@@ -155,3 +155,14 @@ def test_the_number_of_linkage_variables_is_capped():
         parse_spec_text(chain(101), "t.yaml")
     assert e.value.problems == ["t.yaml:3:3: planar_linkage: the linkage has 202 variables "
                                 "(2 a body, 1 a prismatic joint), more than 200"]
+
+
+def test_a_guide_off_the_ground_is_named():
+    text = FOUR_BAR + ("    free: {P: [0, 0], Q: [1, 0]}\n  prismatic:\n"
+                       "    - {point: A, guide: free, through: [0, 0], direction: [1, 0], variable: t}\n")
+    with pytest.raises(SpecError) as e:
+        parse_spec_text(text, "t.yaml")
+    assert e.value.problems == [
+        "t.yaml:9:11: planar_linkage.bodies.free: this body is not connected to the ground",
+        "t.yaml:11:25: planar_linkage.prismatic[0].guide: the guide 'free' is not connected to the ground",
+    ]
