@@ -10,6 +10,7 @@ found, and ``not_computed`` says what it did not reach.
 
 from __future__ import annotations
 
+import math
 import random
 import re
 import threading
@@ -120,7 +121,7 @@ class Analysis:
         if text.strip() == "0":
             return []
         try:
-            return parse_ideal(text, self.names + list(extra))
+            return parse_ideal(text, self.names + list(extra), source="singular")
         except ExprError as e:
             raise SingularFailed("parse", f"unreadable polynomial in Singular's output: {e}") \
                 from None
@@ -429,11 +430,12 @@ def _points_of(a: Analysis, orbit: Orbit, index: int,
         field_ = Field(1, None, None, None)
         return [SingularPoint(id=f"q{index}", orbit=index,
                               coordinates=[nf._fraction(Fraction(c)) for c in coords],
-                              numeric=[_num(float(c)) for c in coords], real=True,
+                              numeric=[_num(_float(c)) for c in coords], real=True,
                               field=field_, sources=orbit.sources)]
     minpoly_text = format_poly(_poly_in_a(orbit.minpoly), ["a"])
     for r, (root, real) in enumerate(nf.roots_with_realness(orbit.minpoly, deadline)):
-        numeric = [nf.evaluate([complex(c) for c in g], root) for g in orbit.coordinates]
+        numeric = [nf.evaluate([complex(_float(c)) for c in g], root)
+                   for g in orbit.coordinates]
         if degree == 2:
             sign = 0 if _near(root, nf.quadratic_root_text_value(orbit.minpoly, 0)) else 1
             exact = [nf.quadratic_value_text(g, orbit.minpoly, sign) for g in orbit.coordinates]
@@ -447,6 +449,14 @@ def _points_of(a: Analysis, orbit: Orbit, index: int,
             field=Field(degree, minpoly_text, root_text, _num(root)),
             sources=orbit.sources))
     return points
+
+
+def _float(c) -> float:
+    """A coordinate as a float, +-inf past 1e308 (the exact value is reported beside)."""
+    try:
+        return float(c)
+    except OverflowError:
+        return math.inf if c > 0 else -math.inf
 
 
 def _near(x, y) -> bool:

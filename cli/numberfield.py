@@ -13,6 +13,8 @@ import math
 import time
 from fractions import Fraction
 
+from .polynomials import fraction_text
+
 # Univariate polynomials are coefficient lists, lowest degree first.
 
 
@@ -214,7 +216,7 @@ def _radical_text(rational: Fraction, coef: Fraction, s: int) -> str:
 
 
 def _fraction(c: Fraction) -> str:
-    return str(c.numerator) if c.denominator == 1 else f"{c.numerator}/{c.denominator}"
+    return fraction_text(c)  # also past Python's 4,300-digit str() limit
 
 
 def quadratic_value_text(g, minpoly, root_index: int) -> str:

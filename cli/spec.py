@@ -380,6 +380,11 @@ class _Locator:
 
 def load_spec(path) -> Mechanism:
     """Read, validate and parse a spec file; raise SpecError listing every problem."""
+    return parse_spec_text(read_spec_text(path), str(path))
+
+
+def read_spec_text(path) -> str:
+    """A spec file's text, within the size cap and UTF-8, or SpecError."""
     path = Path(path)
     name = str(path)
     try:
@@ -396,7 +401,28 @@ def load_spec(path) -> Mechanism:
         column = len(data[line_start:e.start].decode("utf-8", "replace")) + 1
         raise SpecError([f"{name}:{line}:{column}: the spec is not UTF-8 text "
                          f"(byte 0x{data[e.start]:02X})"]) from None
-    return parse_spec_text(text, name)
+    return text
+
+
+def compose_spec(text: str, filename: str):
+    """The YAML node tree of spec text (marks for messages), read as every spec is
+    read (no aliases, no tags, bounded), or SpecError."""
+    if len(text) > MAX_SPEC_BYTES:
+        raise SpecError([f"{filename}: the spec is larger than {MAX_SPEC_BYTES} bytes"])
+    root, tag_problems = _compose(text, filename)
+    if tag_problems:
+        raise SpecError(tag_problems)
+    return root
+
+
+def plain_data(node):
+    """The plain Python value of a composed node (tags were refused when composing)."""
+    return yaml.SafeLoader("").construct_document(node) if node is not None else None
+
+
+def place(filename: str, node) -> str:
+    """``FILE:LINE:COL`` of a node, for messages."""
+    return _at(filename, node)
 
 
 def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:

@@ -61,33 +61,20 @@ def _text(value: Fraction) -> str:
 
 
 def _rational(node, filename: str, key: str) -> Fraction:
-    from .spec import _at
+    from .spec import place
     text = str(node.value).strip() if isinstance(node, yaml.ScalarNode) else ""
     if not _RATIONAL.match(text):
-        raise SpecError([f"{_at(filename, node)}: {key}: {text!r} is not an exact rational "
+        raise SpecError([f"{place(filename, node)}: {key}: {text!r} is not an exact rational "
                          "(write 1/2, -3, 5/4 or 0.25)"])
     return Fraction(text)
 
 
 def load_sweep(path: Path) -> tuple[dict, list[Axis]]:
     """The spec as plain data (its swept parameters left out) and the axes."""
-    from .spec import MAX_SPEC_BYTES, _SpecLoader, _at
+    from .spec import compose_spec, place, plain_data, read_spec_text
     filename = str(path)
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as e:
-        raise SpecError([f"{filename}: cannot read: {e.strerror}"]) from None
-    if len(raw) > MAX_SPEC_BYTES:
-        raise SpecError([f"{filename}: larger than {MAX_SPEC_BYTES} bytes"])
-    try:
-        text = raw.decode("utf-8")
-        root = yaml.compose(text, Loader=_SpecLoader)
-        document = yaml.load(text, Loader=_SpecLoader)
-    except (UnicodeDecodeError, yaml.YAMLError) as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"{filename}:{mark.line + 1}:{mark.column + 1}" if mark else filename
-        raise SpecError([f"{where}: not a YAML spec ({getattr(e, 'problem', None) or e})"]) \
-            from None
+    root = compose_spec(read_spec_text(path), filename)
+    document = plain_data(root)
     if not isinstance(root, yaml.MappingNode) or not isinstance(document, dict):
         raise SpecError([f"{filename}:1:1: (top level): a spec is a mapping"])
     params = next((v for k, v in root.value if k.value == "parameters"), None)
@@ -99,7 +86,7 @@ def load_sweep(path: Path) -> tuple[dict, list[Axis]]:
                 values = tuple(_rational(n, filename, f"{key}[{i}]")
                                for i, n in enumerate(vnode.value))
                 if not values:
-                    raise SpecError([f"{_at(filename, vnode)}: {key}: an empty list"])
+                    raise SpecError([f"{place(filename, vnode)}: {key}: an empty list"])
             elif isinstance(vnode, yaml.MappingNode):
                 values = _range(vnode, filename, key)
             else:
@@ -112,26 +99,26 @@ def load_sweep(path: Path) -> tuple[dict, list[Axis]]:
     for axis in axes:
         count *= len(axis.values)
     if count > MAX_COMBINATIONS:
-        raise SpecError([f"{_at(filename, params)}: parameters: {count} combinations, more "
+        raise SpecError([f"{place(filename, params)}: parameters: {count} combinations, more "
                          f"than {MAX_COMBINATIONS}"])
     return document, axes
 
 
 def _range(node, filename: str, key: str) -> tuple[Fraction, ...]:
-    from .spec import _at
+    from .spec import place
     fields = {k.value: v for k, v in node.value}
     unknown = set(fields) - {"from", "to", "step"}
     missing = {"from", "to", "step"} - set(fields)
     if unknown or missing:
-        raise SpecError([f"{_at(filename, node)}: {key}: a range has exactly the keys from, "
+        raise SpecError([f"{place(filename, node)}: {key}: a range has exactly the keys from, "
                          "to and step"])
     start, stop, step = (_rational(fields[k], filename, f"{key}.{k}")
                          for k in ("from", "to", "step"))
     if step <= 0 or stop < start:
-        raise SpecError([f"{_at(filename, node)}: {key}: a range needs step > 0 and "
+        raise SpecError([f"{place(filename, node)}: {key}: a range needs step > 0 and "
                          "from <= to"])
     if (stop - start) / step >= MAX_COMBINATIONS:
-        raise SpecError([f"{_at(filename, node)}: {key}: more than {MAX_COMBINATIONS} values"])
+        raise SpecError([f"{place(filename, node)}: {key}: more than {MAX_COMBINATIONS} values"])
     values, value = [], start
     while value <= stop:
         values.append(value)

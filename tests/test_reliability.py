@@ -186,7 +186,7 @@ def test_error_lines_escape_what_the_spec_put_in_them(tmp_path, capsys):
     assert run_analyze(spec) == 2
     err = capsys.readouterr().err
     assert "\x1b" not in err and "\u202e" not in err and "\a" not in err
-    assert err == (f"mmode: {spec}:4:1: k\\x1b]0;pwned\\x07k\\u202e: unknown key "
+    assert err == (f"mmode: {spec}:4:1: 'k\\x1b]0;pwned\\x07k\\u202e': unknown key "
                    "(known keys: name, description, source, variables, angles, parameters, "
                    "equations, planar_linkage, expected)\n")
 
@@ -216,3 +216,30 @@ def test_a_long_stage_says_it_is_still_running(monkeypatch, capsys):
     beats = [l for l in lines if l.startswith("mmode: motion modes, singular loci, where "
                                               "modes meet: still running, ")]
     assert len(beats) >= 2
+
+
+@pytest.mark.singular
+@pytest.mark.parametrize("power", ["(10^64)^7", "(10^64)^64*(10^64)^7"])
+def test_coordinates_past_the_floats_are_reported_exactly(tmp_path, power):
+    import io
+    import json
+    spec = tmp_path / "spec.yaml"  # two lines meeting at (10^448 or 10^4544, 0), by hand
+    spec.write_text(f'name: t\nvariables: [x, y]\nequations: ["(x - {power})*y"]\n')
+    out = io.StringIO()
+    assert run_analyze(spec, output_format="json", out=out) == 0
+    (point,) = json.loads(out.getvalue())["singular_points"]
+    assert point["coordinates"] == ["1" + "0" * (448 if power.count("^") == 2 else 4544), "0"]
+    assert point["numeric"] == ["inf", "0"]
+
+
+@pytest.mark.singular
+def test_a_coefficient_of_4097_digits_is_read_back_from_singular(tmp_path):
+    import io
+    import json
+    spec = tmp_path / "spec.yaml"
+    spec.write_text('name: t\nvariables: [x, y]\nequations: ["(10^64)^64 * x - 1", "y^2 - 2*x"]\n')
+    out = io.StringIO()
+    assert run_analyze(spec, output_format="json", out=out) == 0
+    (mode,) = json.loads(out.getvalue())["modes"]  # y = +-sqrt(2)*10^-2048: one prime
+    assert mode["dimension"] == 0
+    assert any("1" + "0" * 4096 in g for g in mode["generators"])
