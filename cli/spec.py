@@ -275,6 +275,10 @@ class _Validator:
         self.problems: list[str] = []
 
     def error(self, node, keys, message):
+        if len(keys) == 2 and keys[0] == "parameters" and \
+                isinstance(node, (yaml.SequenceNode, yaml.MappingNode)):
+            message = ("a list or a range of values makes a parameter sweep: run "
+                       "'mmode sweep' on this spec")
         self.problems.append(f"{_at(self.filename, node)}: {_key(keys)}: {message}")
 
     def validate(self, node, schema, keys=()):

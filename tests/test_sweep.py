@@ -66,3 +66,11 @@ def test_the_four_bar_changes_only_at_equal_links(tmp_path, capsys):
     assert [p["special"] for p in points] == [False, True, False]
     assert plot.read_bytes().startswith(b"\x89PNG") and plot.stat().st_size > 10_000
     assert len(list((tmp_path / "specs").glob("*.yaml"))) == 3
+
+
+def test_analyze_says_a_sweep_spec_is_for_mmode_sweep(capsys):
+    from mmode.cli import run_analyze
+    assert run_analyze(EXAMPLE) == 2
+    assert capsys.readouterr().err == (
+        f"mmode: {EXAMPLE}:15:7: parameters.l2: a list or a range of values makes a "
+        "parameter sweep: run 'mmode sweep' on this spec\n")
