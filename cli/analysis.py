@@ -133,8 +133,19 @@ class Analysis:
         limit = self.options.singular.deadline
         return end if limit is None else min(end, limit)
 
+    @property
+    def generator(self) -> str:
+        """The name number fields are written in: ``a``, unless a variable has that
+        name (then ``6*s2 - a*a`` could not be told apart): then the first of alpha,
+        a0, a1, ... that none has."""
+        taken = set(self.mechanism.variables)
+        candidates = ["a", "alpha"] + [f"a{k}" for k in range(len(taken) + 1)]
+        return next(c for c in candidates if c not in taken)
+
     def show(self, polys: list[Poly], extra: tuple[str, ...] = ()) -> list[str]:
-        return [format_poly(p, self.mechanism.variables + list(extra), params=len(extra))
+        # Singular's parameter is always a; the reader sees self.generator
+        shown = [self.generator if e == "a" else e for e in extra]
+        return [format_poly(p, self.mechanism.variables + shown, params=len(extra))
                 for p in polys]
 
 
@@ -432,7 +443,7 @@ def _points_of(a: Analysis, orbit: Orbit, index: int,
                               coordinates=[nf._fraction(Fraction(c)) for c in coords],
                               numeric=[_num(_float(c)) for c in coords], real=True,
                               field=field_, sources=orbit.sources)]
-    minpoly_text = format_poly(_poly_in_a(orbit.minpoly), ["a"])
+    minpoly_text = format_poly(_poly_in_a(orbit.minpoly), [a.generator])
     for r, (root, real) in enumerate(nf.roots_with_realness(orbit.minpoly, deadline)):
         numeric = [nf.evaluate([complex(_float(c)) for c in g], root)
                    for g in orbit.coordinates]
@@ -441,7 +452,7 @@ def _points_of(a: Analysis, orbit: Orbit, index: int,
             exact = [nf.quadratic_value_text(g, orbit.minpoly, sign) for g in orbit.coordinates]
             root_text = nf.quadratic_root_text(orbit.minpoly, sign)
         else:
-            exact = [format_poly(_poly_in_a(g), ["a"]) for g in orbit.coordinates]
+            exact = [format_poly(_poly_in_a(g), [a.generator]) for g in orbit.coordinates]
             root_text = f"root {r + 1} of {minpoly_text}"
         points.append(SingularPoint(
             id=f"q{index}.{r + 1}", orbit=index, coordinates=exact,

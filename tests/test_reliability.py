@@ -243,3 +243,21 @@ def test_a_coefficient_of_4097_digits_is_read_back_from_singular(tmp_path):
     (mode,) = json.loads(out.getvalue())["modes"]  # y = +-sqrt(2)*10^-2048: one prime
     assert mode["dimension"] == 0
     assert any("1" + "0" * 4096 in g for g in mode["generators"])
+
+
+@pytest.mark.singular
+def test_a_variable_named_a_is_never_mistaken_for_the_field_generator(tmp_path):
+    import io
+    import json
+    spec = tmp_path / "spec.yaml"  # the line a = 1 meets the circle at y = +-sqrt(3)
+    spec.write_text("name: t\nvariables: [a, y]\nequations: ['(a^2 + y^2 - 4)*(a - 1)']\n")
+    out = io.StringIO()
+    assert run_analyze(spec, output_format="json", out=out) == 0
+    points = json.loads(out.getvalue())["singular_points"]
+    assert len(points) == 2 and {p["coordinates"][1] for p in points} == {"sqrt(3)", "-sqrt(3)"}
+    for p in points:
+        assert p["field"]["minpoly"].startswith("alpha^2")
+        cone = " ".join(p["tangent_cone"]["generators"] +
+                        [g for c in p["tangent_cone"]["components"] for g in c["generators"]])
+        assert "alpha" in cone  # the cone's lines have slopes in Q(sqrt 3) ...
+        assert "a" in cone.replace("alpha", "")  # ... and the variable a appears as itself
