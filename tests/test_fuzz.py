@@ -2,16 +2,15 @@
 per problem with its position, no traceback, within a time bound, and leave no
 Singular running.
 
-The generators are bench/fuzz.py's (the long campaign, run through the real CLI:
-`python bench/fuzz.py --count 10000 --timeout 3`); here hypothesis drives them
-with a small, derandomized budget: the spec reader alone (no Singular, 1,000
+The generators and checks are tests/fuzzgen.py's, shared with the long campaign
+through the real CLI (`python bench/fuzz.py --count 10000 --timeout 3`); here
+hypothesis drives them with a small, derandomized budget: the spec reader alone (no Singular, 1,000
 specs), then `run_analyze` in-process, end to end, on the known-hostile specs of
 issue 12 (each with the exit status it must give) and on 40 fuzzed ones (set
 MMODE_FUZZ_EXAMPLES for more).  Hypothesis stops at the first failing example.
 """
 
 import contextlib
-import importlib.util
 import inspect
 import io
 import os
@@ -22,14 +21,10 @@ import time
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings, strategies as st
 
-from conftest import ROOT
+import fuzzgen
 from mmode.cli import run_analyze
 from mmode.errors import SpecError
 from mmode.spec import load_spec
-
-_spec = importlib.util.spec_from_file_location("mmode_bench_fuzz", ROOT / "bench" / "fuzz.py")
-fuzz = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(fuzz)
 
 TIMEOUT = 2.0  # --timeout: each Singular run
 READ_BOUND = 5.0  # reading and parsing one spec
@@ -37,6 +32,9 @@ READ_BOUND = 5.0  # reading and parsing one spec
 MAX_TIME = 20.0
 HAS_MAX_TIME = "max_time" in inspect.signature(run_analyze).parameters
 CALL_BOUND = MAX_TIME + 5 if HAS_MAX_TIME else 30.0
+# The known-hostile specs are small: each is refused or analysed within a few
+# Singular runs of TIMEOUT (the far-ground 4-bar and the bomb must not take minutes).
+HOSTILE_BOUND = 10.0
 E2E_EXAMPLES = int(os.environ.get("MMODE_FUZZ_EXAMPLES", "40"))
 # No shrinking: the failure message shows the whole spec, and shrinking through
 # st.randoms() spends minutes on re-runs that each take up to a time bound.
@@ -80,16 +78,16 @@ def check_read(path, data):
     except OverTime as e:
         pytest.fail(f"reading the spec: {e}\nspec: {shown(data)}")
     else:
-        assert not fuzz.has_yaml_tag(data), f"a YAML tag was accepted\nspec: {shown(data)}"
+        assert not fuzzgen.has_yaml_tag(data), f"a YAML tag was accepted\nspec: {shown(data)}"
         return 0
-    problems = fuzz.check(2, "", stderr, 0.0, timeout=TIMEOUT, spec_name=str(path))
+    problems = fuzzgen.check(2, "", stderr, 0.0, timeout=TIMEOUT, spec_name=str(path))
     assert problems == [], f"{problems}\nstderr: {stderr[:2000]}\nspec: {shown(data)}"
     return 2
 
 
-@pytest.mark.parametrize("label", sorted(fuzz.HOSTILE))
+@pytest.mark.parametrize("label", sorted(fuzzgen.HOSTILE))
 def test_reader_on_hostile_specs(label, tmp_path):
-    expected, data = fuzz.hostile(label)
+    expected, data = fuzzgen.hostile(label)
     path = tmp_path / "spec.yaml"
     path.write_bytes(data)
     assert check_read(path, data) == expected, f"spec: {shown(data)}"
@@ -98,15 +96,15 @@ def test_reader_on_hostile_specs(label, tmp_path):
 @settings(max_examples=1000, **FUZZ)
 @given(rng=st.randoms(use_true_random=False))
 def test_reader_on_fuzzed_specs(rng, tmp_path_factory):
-    family, data = fuzz.generate(rng)
+    family, data = fuzzgen.generate(rng)
     path = tmp_path_factory.mktemp("reader") / "spec.yaml"
     path.write_bytes(data)
     check_read(path, data)
 
 
-def analyze(path, data, tmp_path, output_format="json"):
-    """run_analyze in-process on the spec; fail on any problem of fuzz.check, on
-    overrunning CALL_BOUND, or on a Singular of this call alive 2 s after it."""
+def analyze(path, data, tmp_path, output_format="json", bound=CALL_BOUND):
+    """run_analyze in-process on the spec; fail on any problem of fuzzgen.check, on
+    overrunning ``bound`` seconds, or on a Singular of this call alive 2 s after it."""
     # mmode's temporary folders, hence every Singular's working folder, go here:
     # its Singulars are told from other people's by their cwd, orphans too.
     folder = tempfile.mkdtemp(dir=tmp_path, prefix="singulars-")
@@ -115,7 +113,7 @@ def analyze(path, data, tmp_path, output_format="json"):
     keywords = {"max_time": MAX_TIME} if HAS_MAX_TIME else {}
     start = time.monotonic()
     try:
-        with contextlib.redirect_stderr(err), time_bound(CALL_BOUND):
+        with contextlib.redirect_stderr(err), time_bound(bound):
             status = run_analyze(path, output_format=output_format, out=out,
                                  timeout=TIMEOUT, **keywords)
     except OverTime as e:
@@ -124,34 +122,34 @@ def analyze(path, data, tmp_path, output_format="json"):
     finally:
         tempfile.tempdir = saved
         seconds = time.monotonic() - start
-        left = fuzz.reap_singulars(folder)
+        left = fuzzgen.reap_singulars(folder)
     stderr = err.getvalue()
     context = f"\nstderr: {stderr[:2000]}\nspec: {shown(data)}"
     assert status is not None, f"run_analyze {overtime}{context}"
     assert not left, f"Singular left running: {left}{context}"
-    problems = fuzz.check(status, out.getvalue(), stderr, seconds, timeout=CALL_BOUND - 5,
+    problems = fuzzgen.check(status, out.getvalue(), stderr, seconds, timeout=bound - 5,
                           spec_name=str(path), data=data, output_format=output_format)
     assert problems == [], f"exit {status}: {problems}{context}"
     return status
 
 
 @pytest.mark.singular
-@pytest.mark.parametrize("label", sorted(fuzz.HOSTILE))
+@pytest.mark.parametrize("label", sorted(fuzzgen.HOSTILE))
 def test_analyze_on_hostile_specs(label, tmp_path):
-    expected, data = fuzz.hostile(label)
+    expected, data = fuzzgen.hostile(label)
     path = tmp_path / "spec.yaml"
     path.write_bytes(data)
-    assert analyze(path, data, tmp_path) == expected
+    assert analyze(path, data, tmp_path, bound=HOSTILE_BOUND) == expected
 
 
 @pytest.mark.singular
 @pytest.mark.parametrize("output_format", ["terminal", "markdown"])
 def test_free_text_reaches_no_report_raw(output_format, tmp_path):
     # Escape sequences and bidi overrides in name, source and description.
-    expected, data = fuzz.hostile("terminal-escapes-in-text")
+    expected, data = fuzzgen.hostile("terminal-escapes-in-text")
     path = tmp_path / "spec.yaml"
     path.write_bytes(data)
-    assert analyze(path, data, tmp_path, output_format) == expected
+    assert analyze(path, data, tmp_path, output_format, bound=HOSTILE_BOUND) == expected
 
 
 @pytest.mark.singular
@@ -159,7 +157,7 @@ def test_free_text_reaches_no_report_raw(output_format, tmp_path):
 @given(rng=st.randoms(use_true_random=False))
 def test_analyze_on_fuzzed_specs(rng, tmp_path_factory):
     # Mostly specs that parse, so that Singular runs; the reader test covers the rest.
-    family, data = fuzz.generate(rng, families=("grammar", "linkage", "mutated"))
+    family, data = fuzzgen.generate(rng, families=("grammar", "linkage", "mutated"))
     tmp = tmp_path_factory.mktemp("analyze")
     path = tmp / "spec.yaml"
     path.write_bytes(data)
