@@ -399,4 +399,12 @@ def run_sweep_command(spec, *, plot_file=None, specs_dir=None, jobs=None, cache_
 
 
 def main():
-    cli(prog_name="mmode")
+    """Click without its own handling of Ctrl-C (it says 'Aborted!' and exits 1):
+    an interrupt between our boundaries reaches mmode.entry, which exits 130."""
+    try:
+        cli.main(prog_name="mmode", standalone_mode=False)
+    except click.exceptions.Abort:
+        raise KeyboardInterrupt from None
+    except click.ClickException as e:
+        e.show()
+        sys.exit(e.exit_code)

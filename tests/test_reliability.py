@@ -261,3 +261,20 @@ def test_a_variable_named_a_is_never_mistaken_for_the_field_generator(tmp_path):
                         [g for c in p["tangent_cone"]["components"] for g in c["generators"]])
         assert "alpha" in cone  # the cone's lines have slopes in Q(sqrt 3) ...
         assert "a" in cone.replace("alpha", "")  # ... and the variable a appears as itself
+
+
+@pytest.mark.singular
+def test_ctrl_c_at_any_moment_exits_130_with_one_line():
+    # while Python imports click, during the analysis, or after the report: never a
+    # traceback, click's 'Aborted!' (exit 1) or a bare death by SIGINT
+    for delay in (0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8):
+        proc = _start_mmode(FOUR_BAR, "--format", "json")
+        time.sleep(delay)
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=30)
+        assert proc.returncode in (0, 130), (delay, proc.returncode, err)
+        assert "Traceback" not in err and "Aborted" not in err, (delay, err)
+        if proc.returncode == 130:
+            assert err.endswith("mmode: interrupted\n"), (delay, err)
+        time.sleep(0.5)
+        assert singulars_of(proc.pid) == []
