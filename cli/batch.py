@@ -157,7 +157,7 @@ _STATUS_OF_EXIT = {EXIT_OK: "ok", EXIT_BAD_INPUT: "bad-input", EXIT_SINGULAR: "f
 
 
 def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None,
-               timeout_override: float | None) -> SpecResult:
+               timeout_override: float | None, on_start=None) -> SpecResult:
     argv = [sys.executable, "-m", "mmode", "analyze", str(spec), "--format", "json",
             "--timeout", str(timeout_override or options.timeout),
             "--decomposition", options.decomposition, "--multiplicity", options.multiplicity,
@@ -172,6 +172,8 @@ def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None
     start = time.monotonic()
     proc = processes.start(argv, memory_limit=None, cpu_seconds=None, stdin=subprocess.DEVNULL,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    if on_start is not None:
+        on_start(proc)
     try:
         stdout, stderr = proc.communicate()
     except BaseException:
@@ -217,10 +219,12 @@ def _check(result: SpecResult, expected: dict | None) -> SpecResult:
 
 
 def analyse_one(spec: Path, options: BatchOptions, *, cores: int, memory: str | None,
-                identity: str) -> SpecResult:
+                identity: str, on_start=None) -> SpecResult:
     """One spec of a batch, from the cache or by an ``mmode analyze`` process of its
     own; its JSON report written to ``out_dir``; compared with its expectations when
-    checking.  ``identity``: Singular's (see :func:`singular_identity`), for the cache."""
+    checking.  ``identity``: Singular's (see :func:`singular_identity`), for the cache;
+    ``on_start(proc)``, if given, is told of the ``mmode analyze`` process when it starts
+    (an executor that must be able to stop it from elsewhere, e.g. a Dask worker)."""
     from .spec import load_spec
     expected = None
     if options.check:
@@ -234,7 +238,7 @@ def analyse_one(spec: Path, options: BatchOptions, *, cores: int, memory: str | 
     if cached is not None and not limit:
         result = SpecResult(spec, "ok", EXIT_OK, 0.0, report=cached, cached=True)
     else:
-        result = _run_child(spec, options, cores, memory, limit)
+        result = _run_child(spec, options, cores, memory, limit, on_start)
         if key and result.status == "ok" and result.report is not None:
             _write_atomically(options.cache_dir / key[:2] / f"{key}.json",
                               json.dumps(result.report, sort_keys=True))
@@ -248,10 +252,8 @@ def run_batch(specs: list[Path], options: BatchOptions,
               on_result=lambda result, done, total: None) -> list[SpecResult]:
     """Analyse every spec; ``on_result`` is called as each one ends (from a worker
     thread, under a lock).  Results come back in the order of ``specs``."""
-    from .singular import cpu_count
     jobs = max(1, min(options.jobs, len(specs) or 1))
-    cores = max(1, cpu_count() // jobs)
-    memory = _memory_share(options.memory_limit, jobs, cores)
+    cores, memory = share_of(jobs, options.memory_limit)
     identity = singular_identity(options.singular_path) if options.cache_dir else ""
     results: list[SpecResult | None] = [None] * len(specs)
     todo = list(enumerate(specs))
@@ -293,6 +295,13 @@ def run_batch(specs: list[Path], options: BatchOptions,
     if failure:
         raise failure[0]
     return [r for r in results if r is not None]
+
+
+def share_of(jobs: int, memory_limit: str | None) -> tuple[int, str | None]:
+    """The cores and the memory limit of each of ``jobs`` analyses run at once here."""
+    from .singular import cpu_count
+    cores = max(1, cpu_count() // jobs)
+    return cores, _memory_share(memory_limit, jobs, cores)
 
 
 def _cached(cache_dir: Path | None, key: str | None) -> dict | None:

@@ -232,10 +232,12 @@ def keep_folder(keep_scripts, spec_path) -> Path | None:
 
 def _batch_command(check: bool):
     def command(specs, jobs, out_dir, cache_dir, no_cache, output_format, junit, quiet,
-                timeout, max_time, memory_limit, singular_path, decomposition, multiplicity):
+                scheduler, cluster, retries, timeout, max_time, memory_limit, singular_path,
+                decomposition, multiplicity):
         sys.exit(run_batch_command(
             specs, check=check, jobs=jobs, out_dir=out_dir, cache_dir=cache_dir,
             no_cache=no_cache, output_format=output_format, junit=junit, quiet=quiet,
+            scheduler=scheduler, cluster=cluster, retries=retries,
             timeout=timeout, max_time=max_time, memory_limit=memory_limit,
             singular_path=singular_path, decomposition=decomposition,
             multiplicity=multiplicity))
@@ -259,6 +261,19 @@ def _batch_command(check: bool):
         click.option("--junit", type=click.Path(dir_okay=False, path_type=Path),
                      help="Write JUnit XML here: one test case per spec."),
         click.option("--quiet", "-q", is_flag=True, help="No progress on stderr."),
+        click.option("--scheduler", metavar="tcp://HOST:PORT",
+                     help="Run each spec as a task on the Dask cluster of this scheduler; "
+                          "its workers need mmode, Singular, and the specs, the cache and "
+                          "--out at the same paths (see the README)."),
+        click.option("--cluster", type=click.Choice(["local"]),
+                     help="local: run the specs on a Dask cluster started here, of --jobs "
+                          "worker processes."),
+        click.option("--retries", type=click.IntRange(min=0), default=None,
+                     help="On a Dask cluster: how many more times a spec's task runs when "
+                          "its worker dies or the task fails (an analysis that fails is "
+                          "reported, not rerun) [default: 2].  With --scheduler, how "
+                          "many deaths a task survives is the scheduler's own setting "
+                          "(distributed.scheduler.allowed-failures)."),
     ]):
         command = option(command)
     return command
@@ -285,7 +300,8 @@ def _register_batch_commands():
 
 def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=None,
                       no_cache=False, output_format="table", junit=None, quiet=False,
-                      timeout=300.0, max_time=None, memory_limit=None, singular_path=None,
+                      scheduler=None, cluster=None, retries=None, timeout=300.0,
+                      max_time=None, memory_limit=None, singular_path=None,
                       decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
     """What `mmode batch` and `mmode check` do; returns the exit status."""
     from . import processes
@@ -300,14 +316,29 @@ def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=
                 raise BadOption("no spec files (*.yaml, *.yml) in " + ", ".join(map(str, specs)))
             if memory_limit is not None:
                 parse_memory_limit(memory_limit, 1)  # a bad size is said before any run
+            if scheduler and cluster:
+                raise BadOption("--scheduler and --cluster: give one of them")
+            if scheduler and jobs:
+                raise BadOption("--jobs: not with --scheduler (its workers decide how many "
+                                "specs run at once)")
+            if retries is not None and not (scheduler or cluster):
+                raise BadOption("--retries: only with --scheduler or --cluster")
             options = BatchOptions(
                 timeout=timeout, max_time=max_time, memory_limit=memory_limit,
                 decomposition=decomposition, multiplicity=multiplicity,
                 singular_path=singular_path, jobs=jobs or cpu_count(),
                 cache_dir=None if no_cache else (cache_dir or default_cache_dir()),
                 out_dir=out_dir, check=check)
-            results = run_batch(files, options, Progress(len(files), quiet=quiet,
-                                                         stream=err))
+            progress = Progress(len(files), quiet=quiet, stream=err)
+            if scheduler or cluster:
+                from .dask_backend import run_batch_dask
+                # a remote worker's own default cache, not this machine's home folder
+                results = run_batch_dask(
+                    files, options, progress, scheduler=scheduler,
+                    retries=2 if retries is None else retries,
+                    worker_cache=bool(scheduler) and cache_dir is None)
+            else:
+                results = run_batch(files, options, progress)
             out.write(as_json(results) if output_format == "json" else table(results))
             if junit:
                 write_junit(junit, results, suite="mmode check" if check else "mmode batch")
