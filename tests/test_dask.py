@@ -275,6 +275,22 @@ def test_a_running_cluster_gives_the_local_results_and_reports_what_fails(
     assert result["status"] == "internal-error"
     assert result["message"].startswith("its Dask task failed, 2 times: NotADirectoryError: ")
 
+    # mmode stopped: the workers live on, this batch's analyses do not
+    proc = start_mmode("batch", SLOW, "--scheduler", scheduler, "--no-cache", "--timeout", "60",
+                       "--quiet")
+    try:
+        found = wait_for(lambda: computing(SLOW))
+        assert found, "the slow spec's Singular did not start"
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 143 and err == "mmode: terminated by SIGTERM\n"
+    analysis, singulars = found
+    assert wait_for(lambda: not set(processes()) & {analysis, *singulars}, 10)
+
     monkeypatch.setattr(dask_backend, "__version__", "0.0.1")
     assert run_batch_command([folder], scheduler=scheduler, quiet=True) == 2
     err = capsys.readouterr().err
