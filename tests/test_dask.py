@@ -154,7 +154,7 @@ def test_a_local_cluster_gives_the_local_results_and_the_same_cache(specs, tmp_p
 @pytest.mark.parametrize("retries, status, message", [
     (None, "timeout", "Singular step '01-decompose-minAss"),  # run again, to its limit
     ("0", "failed", "the Dask worker running it died, 1 time (see --retries)"),
-])
+], ids=["retried", "reported"])
 def test_a_spec_whose_worker_is_killed_is_run_again_or_reported(tmp_path, retries, status,
                                                                 message):
     shutil.copy(SLOW, tmp_path / "slow.yaml")
@@ -188,7 +188,8 @@ def test_a_spec_whose_worker_is_killed_is_run_again_or_reported(tmp_path, retrie
 @pytest.mark.parametrize("sig, group, status, said", [
     (signal.SIGINT, True, 130, "mmode: interrupted\n"),  # Ctrl-C: to the whole group
     (signal.SIGTERM, False, 143, "mmode: terminated by SIGTERM\n"),
-])
+    (signal.SIGKILL, False, -9, None),  # no cleanup of mmode's: the workers die with it
+], ids=["ctrl-c", "sigterm", "sigkill"])
 def test_a_stopped_batch_leaves_no_worker_and_no_singular(sig, group, status, said):
     proc = start_mmode("batch", SLOW, MECHANISMS / "sarrus.yaml", "--cluster", "local",
                        "--jobs", "2", "--no-cache", "--timeout", "60", "--quiet",
@@ -203,7 +204,8 @@ def test_a_stopped_batch_leaves_no_worker_and_no_singular(sig, group, status, sa
             proc.kill()
             proc.communicate()
     assert proc.returncode == status
-    assert err == said
+    if said is not None:
+        assert err == said
     assert wait_for(lambda: not set(processes()) & left, 10), "processes left behind"
 
 
