@@ -86,11 +86,7 @@ def run_batch_dask(specs: list[Path], options: BatchOptions,
         # scheduler lives here and reads this when it starts.
         with dask.config.set({"distributed.scheduler.allowed-failures": retries}):
             if scheduler is None:
-                cluster = distributed.LocalCluster(
-                    n_workers=jobs, threads_per_worker=1, processes=True, host="127.0.0.1",
-                    dashboard_address=None, memory_limit=0,  # mmode limits its processes
-                    silence_logs=logging.CRITICAL, preload=[__name__])
-                client = distributed.Client(cluster)
+                cluster, client = _local_cluster(distributed, jobs)
             else:
                 client = _connect(distributed, scheduler)
         started = time.monotonic()
@@ -108,13 +104,31 @@ def run_batch_dask(specs: list[Path], options: BatchOptions,
             on_result(result, done, len(specs))
         return results
     finally:  # Ctrl-C, SIGTERM, an error: nothing of this batch runs on
-        if client is not None:
-            if any(not f.done() for f in futures):
-                _stop_on_workers(client, token)
-            client.close()
-        if cluster is not None:
-            cluster.close()
+        if client is not None and any(not f.done() for f in futures):
+            _stop_on_workers(client, token)
+        for closing in (client, cluster):
+            try:
+                if closing is not None:
+                    closing.close()
+            except Exception:  # noqa: BLE001 - gone already; what ended the batch matters
+                pass
         logger.setLevel(level)
+
+
+def _local_cluster(distributed, jobs: int):
+    try:
+        cluster = distributed.LocalCluster(
+            n_workers=jobs, threads_per_worker=1, processes=True, host="127.0.0.1",
+            dashboard_address=None, memory_limit=0,  # mmode limits its processes itself
+            silence_logs=logging.CRITICAL, preload=[__name__])
+    except Exception as e:  # noqa: BLE001 - Dask's, said in one line
+        raise BadOption(f"--cluster local: Dask could not start a cluster here "
+                        f"({type(e).__name__}: {e})") from None
+    try:
+        return cluster, distributed.Client(cluster)
+    except BaseException:
+        cluster.close()
+        raise
 
 
 def _absolute(options: BatchOptions) -> BatchOptions:

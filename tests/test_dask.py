@@ -102,7 +102,9 @@ def reports(folder):
     found = {}
     for path in sorted(folder.iterdir()):
         report = json.loads(path.read_text())
-        del report["timings"]
+        # the times, and which of the two decompositions raced side by side (auto)
+        # answered first: they differ from run to run on either route
+        del report["timings"], report["methods"]["decomposition"]
         found[path.name] = report
     return found
 
