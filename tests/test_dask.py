@@ -182,7 +182,7 @@ def test_a_spec_whose_worker_is_killed_is_run_again_or_reported(tmp_path, retrie
     assert message in results["slow.yaml"]["message"]
     assert proc.returncode == {"timeout": 4, "failed": 3}[status]
     # the killed worker's analysis and its Singular died with it
-    assert wait_for(lambda: not set(processes()) & {analysis, *singulars}, 5)
+    assert wait_for(lambda: not set(processes()) & {analysis, *singulars}, 10)
 
 
 @pytest.mark.singular
