@@ -266,6 +266,14 @@ def _batch_command(check: bool):
         click.option("--junit", type=click.Path(dir_okay=False, path_type=Path),
                      help="Write JUnit XML here: one test case per spec."),
         click.option("--quiet", "-q", is_flag=True, help="No progress on stderr."),
+    ]):
+        command = option(command)
+    return dask_options(command)
+
+
+def dask_options(command):
+    """Where the specs of batch, check and sweep run: here, or on a Dask cluster."""
+    for option in reversed([
         click.option("--scheduler", metavar="tcp://HOST:PORT",
                      help="Run each spec as a task on the Dask cluster of this scheduler; "
                           "its workers need mmode, Singular, and the specs, the cache and "
@@ -282,6 +290,28 @@ def _batch_command(check: bool):
     ]):
         command = option(command)
     return command
+
+
+def batch_runner(*, scheduler, cluster, retries, jobs, cache_dir):
+    """run_batch, or its Dask twin: a function (specs, options, progress) -> results."""
+    from .batch import run_batch
+    if scheduler and cluster:
+        raise BadOption("--scheduler and --cluster: give one of them")
+    if scheduler and jobs:
+        raise BadOption("--jobs: not with --scheduler (its workers decide how many "
+                        "specs run at once)")
+    if retries is not None and not (scheduler or cluster):
+        raise BadOption("--retries: only with --scheduler or --cluster")
+    if not (scheduler or cluster):
+        return run_batch
+
+    def on_dask(specs, options, progress):
+        from .dask_backend import run_batch_dask
+        # a remote worker's own default cache, not this machine's home folder
+        return run_batch_dask(specs, options, progress, scheduler=scheduler,
+                              retries=2 if retries is None else retries,
+                              worker_cache=bool(scheduler) and cache_dir is None)
+    return on_dask
 
 
 def batch_check_doc(check: bool) -> str:
@@ -309,7 +339,7 @@ def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=
                       max_time=None, memory_limit=None, singular_path=None,
                       decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
     """What `mmode batch` and `mmode check` do; returns the exit status."""
-    from .batch import BatchOptions, default_cache_dir, exit_status, find_specs, run_batch
+    from .batch import BatchOptions, default_cache_dir, exit_status, find_specs
     from .batch_output import Progress, as_json, table, write_junit
     from .singular import cpu_count
     out = out or sys.stdout
@@ -320,29 +350,15 @@ def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=
             raise BadOption("no spec files (*.yaml, *.yml) in " + ", ".join(map(str, specs)))
         if memory_limit is not None:
             parse_memory_limit(memory_limit, 1)  # a bad size is said before any run
-        if scheduler and cluster:
-            raise BadOption("--scheduler and --cluster: give one of them")
-        if scheduler and jobs:
-            raise BadOption("--jobs: not with --scheduler (its workers decide how many "
-                            "specs run at once)")
-        if retries is not None and not (scheduler or cluster):
-            raise BadOption("--retries: only with --scheduler or --cluster")
+        run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
+                           cache_dir=cache_dir)
         options = BatchOptions(
             timeout=timeout, max_time=max_time, memory_limit=memory_limit,
             decomposition=decomposition, multiplicity=multiplicity,
             singular_path=singular_path, jobs=jobs or cpu_count(),
             cache_dir=None if no_cache else (cache_dir or default_cache_dir()),
             out_dir=out_dir, check=check)
-        progress = Progress(len(files), quiet=quiet, stream=err)
-        if scheduler or cluster:
-            from .dask_backend import run_batch_dask
-            # a remote worker's own default cache, not this machine's home folder
-            results = run_batch_dask(
-                files, options, progress, scheduler=scheduler,
-                retries=2 if retries is None else retries,
-                worker_cache=bool(scheduler) and cache_dir is None)
-        else:
-            results = run_batch(files, options, progress)
+        results = run(files, options, Progress(len(files), quiet=quiet, stream=err))
         out.write(as_json(results) if output_format == "json" else table(results))
         if junit:
             write_junit(junit, results, suite="mmode check" if check else "mmode batch")
@@ -380,8 +396,10 @@ _register_batch_commands()
               default="table", show_default=True, help="The table on stdout.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
 @analysis_options
+@dask_options
 def sweep(spec, plot_file, specs_dir, jobs, cache_dir, no_cache, output_format, quiet,
-          timeout, max_time, memory_limit, singular_path, decomposition, multiplicity):
+          timeout, max_time, memory_limit, singular_path, decomposition, multiplicity,
+          scheduler, cluster, retries):
     """Analyse SPEC at every combination of its swept parameters (lists, [1/2, 1, 2],
     or exact ranges, {from: 1/2, to: 2, step: 1/4}) and show how the modes, their DOF,
     the singular points and the multiplicities change; the special values, where the
@@ -392,13 +410,15 @@ def sweep(spec, plot_file, specs_dir, jobs, cache_dir, no_cache, output_format, 
         spec, plot_file=plot_file, specs_dir=specs_dir, jobs=jobs, cache_dir=cache_dir,
         no_cache=no_cache, output_format=output_format, quiet=quiet, timeout=timeout,
         max_time=max_time, memory_limit=memory_limit, singular_path=singular_path,
-        decomposition=decomposition, multiplicity=multiplicity))
+        decomposition=decomposition, multiplicity=multiplicity, scheduler=scheduler,
+        cluster=cluster, retries=retries))
 
 
 def run_sweep_command(spec, *, plot_file=None, specs_dir=None, jobs=None, cache_dir=None,
                       no_cache=False, output_format="table", quiet=False, timeout=300.0,
                       max_time=None, memory_limit=None, singular_path=None,
-                      decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
+                      decomposition="auto", multiplicity="auto", scheduler=None,
+                      cluster=None, retries=None, out=None, err=None) -> int:
     """What `mmode sweep` does; returns the exit status."""
     import tempfile
     from .batch import BatchOptions, default_cache_dir, exit_status
@@ -411,6 +431,8 @@ def run_sweep_command(spec, *, plot_file=None, specs_dir=None, jobs=None, cache_
         _, axes = load_sweep(spec)  # a bad sweep is said before anything runs
         if memory_limit is not None:
             parse_memory_limit(memory_limit, 1)
+        run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
+                           cache_dir=cache_dir)
         options = BatchOptions(
             timeout=timeout, max_time=max_time, memory_limit=memory_limit,
             decomposition=decomposition, multiplicity=multiplicity,
@@ -418,7 +440,8 @@ def run_sweep_command(spec, *, plot_file=None, specs_dir=None, jobs=None, cache_
             cache_dir=None if no_cache else (cache_dir or default_cache_dir()))
         progress = Progress(len(grid(axes)), quiet=quiet, stream=err)
         with tempfile.TemporaryDirectory(prefix="mmode-sweep-") as scratch:
-            axes, points = run_sweep(spec, options, Path(specs_dir or scratch), progress)
+            axes, points = run_sweep(spec, options, Path(specs_dir or scratch), progress,
+                                     run=run)
         out.write(sweep_json(axes, points) if output_format == "json"
                   else sweep_table(axes, points))
         if plot_file:

@@ -162,11 +162,13 @@ def mark_special(points: list[SweepPoint], axes: list[Axis]) -> None:
 
 
 def run_sweep(path: Path, options: BatchOptions, work: Path,
-              on_result=lambda result, done, total: None) -> tuple[list[Axis], list[SweepPoint]]:
-    """Analyse every combination; return the axes and the points in grid order."""
+              on_result=lambda result, done, total: None,
+              run=run_batch) -> tuple[list[Axis], list[SweepPoint]]:
+    """Analyse every combination (``run``: run_batch or its Dask twin); return the
+    axes and the points in grid order."""
     document, axes = load_sweep(path)
     specs = write_specs(document, axes, work, Path(path).stem)
-    results = run_batch([p for _, p in specs], options, on_result)
+    results = run([p for _, p in specs], options, on_result)
     points = [SweepPoint(values, result) for (values, _), result in zip(specs, results)]
     mark_special(points, axes)
     return axes, points

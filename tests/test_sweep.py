@@ -74,3 +74,19 @@ def test_analyze_says_a_sweep_spec_is_for_mmode_sweep(capsys):
     assert capsys.readouterr().err == (
         f"mmode: {EXAMPLE}:15:7: parameters.l2: a list or a range of values makes a "
         "parameter sweep: run 'mmode sweep' on this spec\n")
+
+
+@pytest.mark.singular
+@pytest.mark.slow
+def test_a_sweep_on_a_local_dask_cluster_gives_the_local_results(tmp_path, capsys):
+    spec = tmp_path / "sweep.yaml"
+    spec.write_text(EXAMPLE.read_text().replace("{from: 1/2, to: 2, step: 1/4}",
+                                                "[1/2, 1, 3/2]"))
+
+    def summaries(**where):
+        assert run_sweep_command(spec, no_cache=True, quiet=True, output_format="json",
+                                 jobs=2, **where) == 0
+        return [(p["values"], p["summary"], p["special"])
+                for p in json.loads(capsys.readouterr().out)["points"]]
+
+    assert summaries(cluster="local") == summaries()
