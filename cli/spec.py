@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import re
+import sys
 import unicodedata
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -80,6 +81,8 @@ EXPECTED_SCHEMA = {
 
 SPEC_SCHEMA = {
     "$schema": "https://json-schema.org/draft/2020-12/schema",
+    # A name, not a download address: editors are pointed at the file itself (README).
+    "$id": "urn:mmode:spec-schema:1",
     "title": "mmode mechanism spec",
     "type": "object",
     "additionalProperties": False,
@@ -387,6 +390,20 @@ def load_spec(path) -> Mechanism:
     return parse_spec_text(read_spec_text(path), str(path))
 
 
+STDIN_NAME = "<stdin>"
+
+
+def read_spec_stdin(stream=None) -> str:
+    """The spec given on standard input (SPEC ``-``), read as a file is; messages name
+    it ``<stdin>``."""
+    stream = stream if stream is not None else sys.stdin.buffer
+    try:
+        data = stream.read(MAX_SPEC_BYTES + 1)
+    except OSError as e:
+        raise SpecError([f"{STDIN_NAME}: cannot read the spec: {e.strerror}"]) from None
+    return _spec_text(data, STDIN_NAME)
+
+
 def read_spec_text(path) -> str:
     """A spec file's text, within the size cap and UTF-8, or SpecError."""
     path = Path(path)
@@ -395,6 +412,10 @@ def read_spec_text(path) -> str:
         data = path.read_bytes()
     except OSError as e:
         raise SpecError([f"{name}: cannot read the spec: {e.strerror}"]) from None
+    return _spec_text(data, name)
+
+
+def _spec_text(data: bytes, name: str) -> str:
     if len(data) > MAX_SPEC_BYTES:
         raise SpecError([f"{name}: the spec is larger than {MAX_SPEC_BYTES} bytes"])
     try:
