@@ -70,10 +70,17 @@ def analysis_options(command):
     return command
 
 
+REPORT_FORMATS = ["terminal", "json", "markdown", "html"]
+WIDE_HELP = ("Terminal report: never wrap the generators [default: wrapped to the terminal, "
+             "100 columns off one; colour on a terminal unless NO_COLOR is set].")
+
+
 @cli.command()
-@click.argument("spec", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--format", "output_format", type=click.Choice(["terminal", "json", "markdown"]),
-              default="terminal", show_default=True, help="Report format (on stdout).")
+@click.argument("spec", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path))
+@click.option("--format", "output_format", type=click.Choice(REPORT_FORMATS),
+              default="terminal", show_default=True,
+              help="Report format (on stdout); html is one self-contained file.")
+@click.option("--wide", is_flag=True, help=WIDE_HELP)
 @click.option("--keep-scripts", type=click.Path(file_okay=False, path_type=Path),
               help="Write every generated Singular script and its raw output into a "
                    "folder of this run's own under this one.")
@@ -81,10 +88,10 @@ def analysis_options(command):
 @click.option("--progress/--no-progress", default=None,
               help="Say on stderr which step runs and how long each took "
                    "[default: when stderr is a terminal].")
-def analyze(spec, output_format, keep_scripts, timeout, max_time, memory_limit,
+def analyze(spec, output_format, wide, keep_scripts, timeout, max_time, memory_limit,
             singular_path, decomposition, multiplicity, progress):
-    """Analyse the mechanism in SPEC (a YAML file): modes, singular points,
-    tangent cones and intersection multiplicities.
+    """Analyse the mechanism in SPEC (a YAML file, or - for standard input): modes,
+    singular points, tangent cones and intersection multiplicities.
 
     Exit status: 0 done, 1 internal error, 2 bad input, 3 Singular missing or
     failed, 4 a time or memory limit hit (the partial report is still written),
@@ -94,7 +101,56 @@ def analyze(spec, output_format, keep_scripts, timeout, max_time, memory_limit,
     sys.exit(run_analyze(spec, output_format=output_format, keep_scripts=keep_scripts,
                          timeout=timeout, max_time=max_time, memory_limit=memory_limit,
                          singular_path=singular_path, decomposition=decomposition,
-                         multiplicity=multiplicity, progress=progress))
+                         multiplicity=multiplicity, progress=progress, wide=wide))
+
+
+@cli.command()
+@click.argument("result", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path))
+@click.option("--format", "output_format", type=click.Choice(REPORT_FORMATS),
+              default="terminal", show_default=True, help="Report format (on stdout).")
+@click.option("--wide", is_flag=True, help=WIDE_HELP)
+@click.option("--scripts", "scripts_dir", type=click.Path(file_okay=False, exists=True,
+                                                          path_type=Path),
+              help="A run folder kept by --keep-scripts: its scripts go into the HTML report.")
+@click.option("--plots", "plots_dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Also write the figures (modes, transition graph, linkages) as SVG "
+                   "files into this folder.")
+def report(result, output_format, wide, scripts_dir, plots_dir):
+    """Show a finished analysis again, from its JSON report (RESULT.json, or - for
+    standard input), in any format: no Singular runs.
+
+    Exit status: 0 done, 2 the file is not an mmode JSON report, 1 internal error."""
+    sys.exit(run_report(result, output_format=output_format, wide=wide,
+                        scripts_dir=scripts_dir, plots_dir=plots_dir))
+
+
+def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None,
+               plots_dir=None, out=None) -> int:
+    """What `mmode report` does; returns the exit status."""
+    import json
+    from .report import OutputFormat
+    from .results import Report
+    out = out or sys.stdout
+
+    def work():
+        name = "<stdin>" if str(result) == "-" else str(result)
+        try:
+            text = sys.stdin.read() if name == "<stdin>" else Path(result).read_text("utf-8")
+            data = json.loads(text)
+        except OSError as e:
+            raise BadOption(f"{name}: cannot read it: {e.strerror}") from None
+        except (UnicodeDecodeError, ValueError) as e:
+            raise BadOption(f"{name}: not JSON ({e})") from None
+        loaded = Report.from_json(data, name)
+        out.write(OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded))
+        if plots_dir is not None:
+            from .html import write_plots
+            written = write_plots(loaded.to_json(), Path(plots_dir))
+            say(f"{len(written)} figure{'s' if len(written) != 1 else ''} written to "
+                f"{plots_dir}" if written else "no figures drawn (no figures module)")
+        return EXIT_OK
+
+    return at_the_boundary(_writing(work))
 
 
 def say(text: str) -> None:
@@ -141,7 +197,8 @@ def at_the_boundary(work) -> int:
 
 def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
                 singular_path=None, decomposition="auto", out=None,
-                multiplicity="auto", progress=False, max_time=None, memory_limit=None) -> int:
+                multiplicity="auto", progress=False, max_time=None, memory_limit=None,
+                wide=False) -> int:
     """What `mmode analyze` does; returns the exit status."""
     out = out or sys.stdout
     started = time.monotonic()
@@ -149,11 +206,11 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
         spec, out, started, output_format=output_format, keep_scripts=keep_scripts,
         timeout=timeout, singular_path=singular_path, decomposition=decomposition,
         multiplicity=multiplicity, progress=progress, max_time=max_time,
-        memory_limit=memory_limit))
+        memory_limit=memory_limit, wide=wide))
 
 
 def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singular_path,
-             decomposition, multiplicity, progress, max_time, memory_limit) -> int:
+             decomposition, multiplicity, progress, max_time, memory_limit, wide) -> int:
     from .singular import WarmStarts, cpu_count, find_singular
     from . import processes
     limit = parse_memory_limit(memory_limit, cpu_count())
@@ -174,9 +231,12 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
 
         from .analysis import Options, analyze as run
         from .report import OutputFormat
-        from .spec import load_spec
+        from .spec import STDIN_NAME, load_spec, parse_spec_text, read_spec_stdin
 
-        mechanism = load_spec(spec)
+        if str(spec) == "-":
+            mechanism = parse_spec_text(read_spec_stdin(), STDIN_NAME)
+        else:
+            mechanism = load_spec(spec)
         if missing is not None:
             raise missing
         keep_dir = keep_folder(keep_scripts, mechanism.path)
@@ -186,7 +246,7 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
                           timeout=timeout, keep_dir=keep_dir, multiplicity=multiplicity,
                           progress=_progress_line if progress else None)
         report = run(mechanism, options)
-        out.write(OutputFormat(output_format).formatter().format(report))
+        out.write(OutputFormat(output_format).formatter(out, wide, keep_dir).format(report))
         if report.status != "ok":
             say(report.message)
             return EXIT_LIMIT

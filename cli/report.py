@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import json
+import os
 import re
+import shutil
 from enum import Enum
 
-from .results import Report
+from .results import Report, angle_name, joint_angles, transition_graph
 
 
 def printable(text: str, multiline: bool = False) -> str:
@@ -74,6 +76,92 @@ REAL_NOTES = {
 }
 
 
+GLOSSARY = ("c-space: the configuration space, every solution of the constraint "
+            "equations; mode: an irreducible component of it, one way the mechanism "
+            "moves (DOF: its dimension); tangential: two modes meet with a common tangent "
+            "direction, so the mechanism can pass smoothly from one to the other")
+
+
+def plural(count: int, word: str, many: str | None = None) -> str:
+    """'1 run', '2 runs'."""
+    return f"{count} {word if count == 1 else (many or word + 's')}"
+
+
+def _ids(items) -> str:
+    items = list(items)
+    return ", ".join(items[:-1]) + " and " + items[-1] if len(items) > 1 else "".join(items)
+
+
+def summary(report: Report) -> list[str]:
+    """The analysis in a few sentences: the modes and their DOF, where they meet, which
+    meetings are tangential."""
+    if report.ideal.get("empty"):
+        return ["The c-space is empty: the mechanism cannot be assembled."]
+    modes = report.modes
+    if not modes:
+        return ["No mode was computed (" + (report.message or "see below") + ")."]
+    dofs = [m.dimension for m in modes]
+    if len(modes) == 1:
+        first = f"1 operation mode, of {plural(dofs[0], 'DOF', 'DOF')}"
+    elif len(set(dofs)) == 1:
+        first = f"{len(modes)} operation modes, each of {plural(dofs[0], 'DOF', 'DOF')}"
+    else:
+        first = (f"{len(modes)} operation modes, of " + _ids(
+            f"{d} ({', '.join(f'V{m.id}' for m in modes if m.dimension == d)})"
+            for d in sorted(set(dofs), reverse=True)) + " DOF")
+    real = [m for m in modes if m.real_motion]
+    if len(real) == len(modes):
+        first += ", all of them motions of the real mechanism" if len(modes) > 1 else \
+            ", a motion of the real mechanism"
+    else:
+        others = [f"V{m.id}" for m in modes if not m.real_motion]
+        first += (f"; {_ids(others)} {'is' if len(others) == 1 else 'are'} not (or not "
+                  "shown to be) a motion of the real mechanism")
+    out = [first + "."]
+    points = {p.id: p for p in report.singular_points}
+    graph = transition_graph(report)
+    by_pair: dict = {}
+    for e in graph["edges"]:
+        by_pair.setdefault(tuple(e["modes"]), []).append(e)
+    for (a, b), edges in by_pair.items():
+        where = []
+        for e in edges:
+            p = points.get(e["at"])
+            place = (f"along the {report.singular_set[int(e['at'][1:]) - 1].dimension}-"
+                     f"dimensional part {e['at']} of the singular set" if e["at"].startswith("S")
+                     else e["at"] + ("" if p is None or p.real else " (complex)"))
+            how = {True: f"tangential, i = {e['value']}",
+                   False: f"transversal, i = {e['value']}"}.get(e["tangential"], "")
+            where.append(place + (f" ({how})" if how else ""))
+        out.append(f"{a} and {b} meet at {_ids(where)}.")
+    if len(modes) > 1 and not by_pair:
+        out.append("No two modes meet" + (" (as far as computed)." if report.not_computed
+                                          else "."))
+    tangential = [e for e in graph["edges"] if e["tangential"]
+                  and (e["at"] not in points or points[e["at"]].real)]
+    if tangential:
+        places: dict = {}
+        for e in tangential:
+            places.setdefault(f"{e['modes'][0]}-{e['modes'][1]}", []).append(e["at"])
+        out.append("Tangential meetings, where the mechanism can change mode smoothly: "
+                   + "; ".join(f"{pair} at {_ids(at)}" for pair, at in places.items()) + ".")
+    elif by_pair:
+        out.append("No real meeting is tangential: to change mode the mechanism must pass "
+                   "through a meeting point where the modes cross.")
+    alone = [p for p in report.singular_points if len(p.modes) == 1 and not p.generic_point_of]
+    for p in alone:
+        out.append(f"V{p.modes[0]} is singular at {p.id}"
+                   f"{'' if p.real else ' (complex)'}, a point of that mode only.")
+    if not report.singular_points and not report.singular_set and report.status == "ok":
+        out.append("The c-space has no singular point.")
+    return out
+
+
+def colour_enabled(stream) -> bool:
+    """Colour on a terminal, unless NO_COLOR is set (https://no-color.org)."""
+    return (not os.environ.get("NO_COLOR") and hasattr(stream, "isatty") and stream.isatty())
+
+
 class Formatter:
     """Turns a Report into the text written to stdout."""
 
@@ -98,6 +186,21 @@ def _verdict(im) -> str:
         return (f"tangential: the modes share a tangent direction (i = {im.value} > "
                 f"{im.rees_bound}); a smooth transition between them is possible")
     return f"transversal (i = {im.value}); the mechanism must stop to change mode"
+
+
+def _real_lines_words(component, variables, point) -> str:
+    """', all real' / ', 1 of them real' / ', none real: complex' for a cone component's
+    lines, '' where not determined."""
+    from dataclasses import asdict
+    from .results import real_lines
+    count = real_lines(asdict(component), variables, point.field.degree, point.real)
+    if count is None or component.dimension != 1:
+        return ""
+    if count == component.degree:
+        return ", real" if count == 1 else ", all real"
+    if count == 0:
+        return ", none real (complex conjugate)" if component.degree > 1 else ", complex"
+    return f", {count} of them real"
 
 
 def _meetings(point) -> str:
@@ -144,24 +247,30 @@ class _TextFormatter(Formatter):
             if mechanism.get(key):
                 out += self.paragraph(key.capitalize(), mechanism[key])
         out.append(f"Variables: {self.text(', '.join(report.variables))}")
+        if report.angles:
+            out.append("Joint angles: " + ", ".join(
+                f"{angle_name(pair)} = atan2({self.text(pair[1])}, {self.text(pair[0])})"
+                for pair in report.angles))
+        out.append(f"Glossary: {GLOSSARY}")
         ideal = report.ideal
         if ideal.get("empty"):
             out += ["", "The constraint ideal is the unit ideal: the c-space is empty."]
             return "\n".join(out + self.footer(report)) + "\n"
+        out += ["", self.subheading.format("Summary")] + summary(report)
+        out += self.graph(report)
         if ideal.get("radical") is not None:
-            out.append(f"Constraint ideal: {'radical' if ideal['radical'] else 'not radical'}, "
-                       f"{'prime' if ideal['prime'] else 'not prime'}; "
-                       f"c-space dimension {ideal['dimension']}")
+            out += ["", f"Constraint ideal: {'radical' if ideal['radical'] else 'not radical'}, "
+                    f"{'prime' if ideal['prime'] else 'not prime'} (radical: no component "
+                    "counted twice; prime: a single mode); "
+                    f"c-space dimension {ideal['dimension']}"]
         if report.modes:
             out += ["", self.subheading.format(f"Motion modes ({len(report.modes)}, "
                                                "irreducible over Q)")]
             rows = []
             for m in report.modes:
-                gens = ", ".join(m.generators)
                 rows.append([f"V{m.id}", str(m.dimension),
                              "?" if m.smooth is None else ("yes" if m.smooth else "no"),
-                             self._real(m, report.status),
-                             gens if len(gens) <= 64 else gens[:61] + "..."])
+                             self._real(m, report.status), ", ".join(m.generators)])
             out += self.table(["mode", "DOF", "smooth", "real", "generators"], rows)
             shown = {self._real(m, report.status) for m in report.modes}
             for word, meaning in REAL_NOTES.items():
@@ -176,6 +285,13 @@ class _TextFormatter(Formatter):
                        f"({'; '.join(part.sources)}): "
                        + self.code.format(", ".join(part.generators)))
         points = report.singular_points
+        if not points and report.modes:
+            out += ["", self.subheading.format("Singular points")]
+            out.append("none" + ("" if report.status == "ok" and not report.not_computed
+                                 else " found before the limit (see Not computed)")
+                       + ("" if report.singular_set else
+                          ": every mode is smooth and no two modes meet"
+                          if report.status == "ok" else ""))
         if points:
             generic = sum(p.generic_point_of is not None for p in points)
             title = f"Singular points ({len(points) - generic} isolated" + (
@@ -193,6 +309,16 @@ class _TextFormatter(Formatter):
                                    _meetings(p)])
             header = ["point", "coordinates"] + (["where"] if with_a else [])
             out += self.table(header + ["real", "modes", "mult", "meetings (i_q)"], rows)
+            if report.angles:
+                out += ["", "Joint angles in degrees (atan2(s, c) of the numeric values):"]
+                rows = []
+                for p in points:
+                    angles = joint_angles(report, p)
+                    rows.append([p.id] + (["%.4g" % a["degrees"] for a in angles] if p.real
+                                          else ["complex point: no real angle"]
+                                          + [""] * (len(angles) - 1)))
+                out += self.table(["point"] + [a["angle"] for a in joint_angles(report, points[0])],
+                                  rows)
             seen_orbits = set()
             for p in points:
                 if p.orbit in seen_orbits:
@@ -228,9 +354,12 @@ class _TextFormatter(Formatter):
                     out.append(f"  = {desc}: {len(comps)} component"
                                f"{'s' if len(comps) != 1 else ''} over {field}{over_c}")
                     for k, c in enumerate(comps, start=1):
-                        conj = (f", degree {c.degree} ({c.degree} conjugate lines)"
+                        real = _real_lines_words(c, report.variables, p)
+                        conj = (f", degree {c.degree} ({c.degree} lines, conjugate over "
+                                f"{field}{real.replace(', ', '; ', 1)})"
                                 if c.dimension == 1 and c.degree > 1 else
-                                (f", degree {c.degree}" if c.degree and c.degree > 1 else ""))
+                                (f", degree {c.degree}" if c.degree and c.degree > 1 else "")
+                                + (f" ({real[2:]})" if real else ""))
                         out.append(f"  L{k}: dimension {c.dimension}, multiplicity "
                                    f"{c.multiplicity}{conj}: "
                                    + self.code.format(", ".join(c.generators)))
@@ -256,6 +385,10 @@ class _TextFormatter(Formatter):
             return "singular only"
         return "?" if status != "ok" else "not shown"
 
+    def graph(self, report: Report) -> list[str]:
+        """The mode-transition graph, where the format can draw one."""
+        return []
+
     def _orbit_title(self, points, p) -> str:
         ids = [q.id for q in points if q.orbit == p.orbit]
         return "At " + ", ".join(ids)
@@ -265,7 +398,7 @@ class _TextFormatter(Formatter):
         # The path comes from --singular, $MMODE_SINGULAR or PATH: the user's text too.
         lines = ["", f"Singular {self.text(report.singular['version'])} "
                      f"({self.text(report.singular['path'])}); "
-                     f"{len(runs)} runs, {sum(runs.values()):.2f} s in Singular"]
+                     f"{plural(len(runs), 'run')}, {sum(runs.values()):.2f} s in Singular"]
         if report.status != "ok":
             lines.append(f"INCOMPLETE: {self.text(report.message or '')}")
         if report.not_computed:
@@ -274,15 +407,78 @@ class _TextFormatter(Formatter):
         return lines
 
 
+_BOLD, _GREEN, _YELLOW, _RED, _RESET = "\x1b[1m", "\x1b[32m", "\x1b[33m", "\x1b[31m", "\x1b[0m"
+_SUBHEADINGS = re.compile(r"^(Summary|Motion modes \(|Singular points|At q|Not computed|"
+                          r"INCOMPLETE|Joint angles in degrees)")
+
+
 class TerminalFormatter(_TextFormatter):
+    """Plain text; the last column of a table is wrapped at ``width`` (None: never) between
+    its items, so that every generator is shown in full."""
+
     heading = "{}"
     subheading = "{}"
 
+    def __init__(self, width: int | None = 100, colour: bool = False):
+        self.width, self.colour = width, colour
+
+    @classmethod
+    def for_stream(cls, stream, wide: bool = False) -> "TerminalFormatter":
+        """Wrapped to the terminal (100 columns off a terminal), coloured on one."""
+        tty = hasattr(stream, "isatty") and stream.isatty()
+        width = None if wide else (max(60, shutil.get_terminal_size((100, 24)).columns)
+                                   if tty else 100)
+        return cls(width=width, colour=colour_enabled(stream))
+
     def table(self, header, rows) -> list[str]:
         widths = [max(len(str(r[k])) for r in [header] + rows) for k in range(len(header))]
+        indent = sum(widths[:-1]) + 2 * (len(widths) - 1)
+        if self.width is not None and indent + widths[-1] > self.width:
+            widths[-1] = max(len(header[-1]), self.width - indent, 24)
         fmt = "  ".join("{:<%d}" % w for w in widths)
-        return [fmt.format(*header).rstrip(), fmt.format(*["-" * w for w in widths])] + \
-            [fmt.format(*r).rstrip() for r in rows]
+        out = [fmt.format(*header).rstrip(), fmt.format(*["-" * w for w in widths])]
+        for r in rows:
+            first, *more = _wrap_items(str(r[-1]), widths[-1])
+            out.append(fmt.format(*r[:-1], first).rstrip())
+            out += [" " * indent + line for line in more]
+        return out
+
+    def format(self, report: Report) -> str:
+        text = super().format(report)
+        if not self.colour:
+            return text
+        lines = []
+        for k, line in enumerate(text.split("\n")):
+            if k == 0 or _SUBHEADINGS.match(line):
+                line = _BOLD + line + _RESET
+            line = re.sub(r"\btangential\b", _GREEN + "tangential" + _RESET, line)
+            line = re.sub(r"\btransversal\b", _YELLOW + "transversal" + _RESET, line)
+            line = line.replace("INCOMPLETE", _RED + "INCOMPLETE" + _RESET)
+            lines.append(line)
+        return "\n".join(lines)
+
+
+def _wrap_items(text: str, width: int) -> list[str]:
+    """Lines of at most ``width`` characters, broken after the ', ' between items (inside
+    an item that is itself too long, at a space before a sign); never cut."""
+    items = text.split(", ")
+    lines, line = [], ""
+    for k, item in enumerate(items):
+        piece = item + ("," if k < len(items) - 1 else "")
+        candidate = f"{line} {piece}" if line else piece
+        if len(candidate) <= width or not line:
+            line = candidate
+        else:
+            lines.append(line)
+            line = piece
+        while len(line) > width:  # one long generator: break before a + or -
+            cut = max(line.rfind(" + ", 0, width), line.rfind(" - ", 0, width))
+            if cut <= 0:
+                break
+            lines.append(line[:cut])
+            line = "  " + line[cut + 1:]
+    lines.append(line)
+    return lines
 
 
 class MarkdownFormatter(_TextFormatter):
@@ -299,17 +495,51 @@ class MarkdownFormatter(_TextFormatter):
             ["| " + " | ".join(r) + " |" for r in esc]
 
     def format(self, report: Report) -> str:
-        # Markdown needs blank lines around tables and between paragraphs.
-        text = super().format(report)
-        return "\n".join(line if not line or line.startswith(("|", "#")) else line + "  "
-                         for line in text.splitlines()) + "\n"
+        # Markdown needs blank lines around tables and hard breaks between lines
+        # (not inside the fenced Mermaid block).
+        lines, fenced = [], False
+        for line in super().format(report).splitlines():
+            if line.startswith("```"):
+                fenced = not fenced
+            elif line and not fenced and not line.startswith(("|", "#")):
+                line += "  "
+            lines.append(line)
+        return "\n".join(lines) + "\n"
+
+    def graph(self, report: Report) -> list[str]:
+        if not report.modes:
+            return []
+        return ["", "Mode-transition graph (thick: tangential, thin: transversal, dotted: "
+                "not determined; labels: where, and i_q):", ""] + mermaid(report)
+
+
+def mermaid(report: Report) -> list[str]:
+    """The transition graph as a Mermaid flowchart (every label is mmode's own text)."""
+    graph = transition_graph(report)
+    lines = ["```mermaid", "graph LR"]
+    for node in graph["nodes"]:
+        real = {True: "", False: ", no real motion"}.get(node["real_motion"], ", real?")
+        lines.append(f'  {node["id"]}(["{node["id"]}: {plural(node["dof"], "DOF", "DOF")}{real}"])')
+    for e in graph["edges"]:
+        value = "?" if e["value"] is None else e["value"]
+        link = {True: "===", False: "---"}.get(e["tangential"], "-.-")
+        how = {True: ", tangential", False: ""}.get(e["tangential"], "")
+        lines.append(f'  {e["modes"][0]} {link}|"{e["at"]}: i = {value}{how}"| {e["modes"][1]}')
+    return lines + ["```"]
 
 
 class OutputFormat(str, Enum):
     terminal = "terminal"
     json = "json"
     markdown = "markdown"
+    html = "html"
 
-    def formatter(self) -> Formatter:
-        return {"terminal": TerminalFormatter, "json": JsonFormatter,
-                "markdown": MarkdownFormatter}[self.value]()
+    def formatter(self, stream=None, wide: bool = False, scripts_dir=None) -> Formatter:
+        """The formatter for output to ``stream`` (a terminal: wrapped to it, coloured
+        unless NO_COLOR); ``scripts_dir``: a --keep-scripts run folder (HTML)."""
+        if self is OutputFormat.terminal:
+            return TerminalFormatter.for_stream(stream, wide)
+        if self is OutputFormat.html:
+            from .html import HtmlFormatter
+            return HtmlFormatter(scripts_dir)
+        return {"json": JsonFormatter, "markdown": MarkdownFormatter}[self.value]()

@@ -98,9 +98,14 @@ Description: first
   [x]: http://evil
   trailing #
 Variables: x, y
-Constraint ideal: radical, prime; c-space dimension 1
+Glossary: c-space: the configuration space, every solution of the constraint equations; mode: an irreducible component of it, one way the mechanism moves (DOF: its dimension); tangential: two modes meet with a common tangent direction, so the mechanism can pass smoothly from one to the other
 
-Singular 4.3.1 (/opt/\x1b[2JSingular); 1 runs, 0.25 s in Singular
+Summary
+No mode was computed (see below).
+
+Constraint ideal: radical, prime (radical: no component counted twice; prime: a single mode); c-space dimension 1
+
+Singular 4.3.1 (/opt/\x1b[2JSingular); 1 run, 0.25 s in Singular
 """
     assert_no_control_characters(out)
 
@@ -123,9 +128,14 @@ Description: first
   \[x]: http://evil  
   trailing \#  
 Variables: x, y  
-Constraint ideal: radical, prime; c-space dimension 1  
+Glossary: c-space: the configuration space, every solution of the constraint equations; mode: an irreducible component of it, one way the mechanism moves (DOF: its dimension); tangential: two modes meet with a common tangent direction, so the mechanism can pass smoothly from one to the other  
 
-Singular 4.3.1 (/opt/\\x1b\[2JSingular); 1 runs, 0.25 s in Singular  
+## Summary
+No mode was computed (see below).  
+
+Constraint ideal: radical, prime (radical: no component counted twice; prime: a single mode); c-space dimension 1  
+
+Singular 4.3.1 (/opt/\\x1b\[2JSingular); 1 run, 0.25 s in Singular  
 """
     assert_no_control_characters(out)
 
@@ -138,7 +148,8 @@ def test_markdown_report_keeps_its_structure_when_rendered():
     kinds = {t.type for t in tokens}
     assert kinds <= {"heading_open", "heading_close", "paragraph_open", "paragraph_close",
                      "inline"}
-    assert sum(t.type == "heading_open" for t in tokens) == 1
+    headings = [tokens[k + 1].content for k, t in enumerate(tokens) if t.type == "heading_open"]
+    assert headings[1:] == ["Summary"]  # mmode's own
     inline = [c for t in tokens if t.type == "inline" for c in t.children]
     assert {c.type for c in inline} <= {"text", "hardbreak", "softbreak"}
     rendered = "".join(c.content for c in inline)
