@@ -76,10 +76,10 @@ REAL_NOTES = {
 }
 
 
-GLOSSARY = ("c-space: the configuration space, every solution of the constraint "
-            "equations; mode: an irreducible component of it, one way the mechanism "
-            "moves (DOF: its dimension); tangential: two modes meet with a common tangent "
-            "direction, so the mechanism can pass smoothly from one to the other")
+GLOSSARY = ("c-space = all configurations (the solutions of the equations); mode = an "
+            "irreducible component of it, one way the mechanism moves (DOF: its "
+            "dimension); tangential = two modes share a tangent direction where they "
+            "meet, so the mechanism can change mode smoothly")
 
 
 def plural(count: int, word: str, many: str | None = None) -> str:

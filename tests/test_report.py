@@ -98,7 +98,7 @@ Description: first
   [x]: http://evil
   trailing #
 Variables: x, y
-Glossary: c-space: the configuration space, every solution of the constraint equations; mode: an irreducible component of it, one way the mechanism moves (DOF: its dimension); tangential: two modes meet with a common tangent direction, so the mechanism can pass smoothly from one to the other
+Glossary: c-space = all configurations (the solutions of the equations); mode = an irreducible component of it, one way the mechanism moves (DOF: its dimension); tangential = two modes share a tangent direction where they meet, so the mechanism can change mode smoothly
 
 Summary
 No mode was computed (see below).
@@ -128,7 +128,7 @@ Description: first
   \[x]: http://evil  
   trailing \#  
 Variables: x, y  
-Glossary: c-space: the configuration space, every solution of the constraint equations; mode: an irreducible component of it, one way the mechanism moves (DOF: its dimension); tangential: two modes meet with a common tangent direction, so the mechanism can pass smoothly from one to the other  
+Glossary: c-space = all configurations (the solutions of the equations); mode = an irreducible component of it, one way the mechanism moves (DOF: its dimension); tangential = two modes share a tangent direction where they meet, so the mechanism can change mode smoothly  
 
 ## Summary
 No mode was computed (see below).  
@@ -192,3 +192,228 @@ def test_hostile_spec_end_to_end(tmp_path, capsys):
     mechanism = json.loads(outputs["json"])["mechanism"]
     assert mechanism["name"] == "parabola\x1b]0;pwned\x07\x1b[2J\u202e enil"
     assert mechanism["source"] == "\x1b[31mred\u202e\nsecond line"
+
+
+# -- formatters on recorded reports (tests/fixtures/reports: real Singular output) -----
+
+import re  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+from dataclasses import replace  # noqa: E402
+
+from conftest import FIXTURES  # noqa: E402
+from mmode.cli import run_report  # noqa: E402
+from mmode.errors import BadOption  # noqa: E402
+from mmode.results import real_lines  # noqa: E402
+
+REPORTS = FIXTURES / "reports"
+RECORDED = sorted(p.stem for p in REPORTS.glob("*.json"))
+
+
+def recorded(name: str) -> Report:
+    return Report.from_json(json.loads((REPORTS / f"{name}.json").read_text()), name)
+
+
+@pytest.mark.parametrize("name", RECORDED)
+def test_a_recorded_report_reads_back_to_its_own_text(name):
+    assert JsonFormatter().format(recorded(name)) == (REPORTS / f"{name}.json").read_text()
+
+
+@pytest.mark.singular
+def test_analyze_json_read_back_is_identical(tmp_path):
+    out = io.StringIO()
+    assert run_analyze(ROOT / "mechanisms/four-bar-equal-links.yaml", output_format="json",
+                       out=out) == 0
+    text = out.getvalue()
+    assert JsonFormatter().format(Report.from_json(json.loads(text))) == text
+
+
+def test_the_transition_graphs_of_the_paper():
+    """Sec. 3.1: the slider-crank's two modes meet tangentially (i = 2) at q+ and q-;
+    Sec. 3.2: the 4-bar's three modes meet pairwise, transversally (i = 1)."""
+    slider = recorded("slider-crank-two-circles").to_json()["transition_graph"]
+    assert slider["nodes"] == [{"id": "V1", "dof": 1, "real_motion": True},
+                               {"id": "V2", "dof": 1, "real_motion": True}]
+    assert [(e["modes"], e["value"], e["tangential"]) for e in slider["edges"]] == [
+        (["V1", "V2"], 2, True)] * 2
+    four = recorded("four-bar-equal-links").to_json()["transition_graph"]
+    assert sorted((tuple(e["modes"]), e["value"], e["tangential"]) for e in four["edges"]) == [
+        (("V1", "V2"), 1, False), (("V1", "V3"), 1, False), (("V2", "V3"), 1, False)]
+    assert {e["at"] for e in four["edges"]} == {"q1", "q2", "q3"}
+
+
+def test_numeric_values_are_numbers_beside_the_strings():
+    point = recorded("slider-crank-two-circles").to_json()["singular_points"][0]
+    assert point["numeric"][:2] == ["0.5", "-0.866025403784"]
+    assert point["numeric_values"][:2] == [[0.5, 0.0], [-0.866025403784, 0.0]]
+
+
+@pytest.mark.parametrize("text, value", [("0.5", [0.5, 0.0]), ("-2i", [0.0, -2.0]),
+                                         ("1.5-0.25i", [1.5, -0.25]), ("i", [0.0, 1.0]),
+                                         ("1e-05+2e+03i", [1e-05, 2000.0]),
+                                         ("inf", [None, 0.0])])
+def test_numeric_value(text, value):
+    from mmode.results import numeric_value
+    assert numeric_value(text) == value
+
+
+def test_joint_angles_in_degrees():
+    # q1.1 = (1/2, -sqrt(3)/2, 1/2, sqrt(3)/2, 1, 0): theta1 = -60, theta2 = 60 degrees.
+    report = recorded("slider-crank-two-circles")
+    angles = report.to_json()["singular_points"][0]["joint_angles"]
+    assert [(a["angle"], a["degrees"]) for a in angles] == [("θ1", -60.0), ("θ2", 60.0)]
+    text = TerminalFormatter().format(report)
+    assert re.search(r"^q1\.1 +-60 +60$", text, re.M)
+    complex_point = replace(report.singular_points[0], real=False)
+    report.singular_points = [complex_point]
+    assert "complex point: no real angle" in TerminalFormatter().format(report)
+    assert report.to_json()["singular_points"][0]["joint_angles"][0]["degrees"] is None
+
+
+def test_the_change_point_cone_is_two_real_lines():
+    """s_coupler^2 + 6 s_coupler s_rocker + 3 s_rocker^2: discriminant 36 - 12 = 24 > 0."""
+    text = TerminalFormatter().format(recorded("four-bar-change-point"))
+    assert "degree 2 (2 lines, conjugate over Q; all real)" in text
+
+
+@pytest.mark.parametrize("form, real", [("x^2 + y^2", 0), ("x^2 - 2*y^2", 2),
+                                        ("x^3 - 2*y^3", 1), ("x^2 + x*y + y^2", 0)])
+def test_real_lines_of_a_cone_component(form, real):
+    component = {"generators": ["z - x - y", form], "dimension": 1, "embedded": False,
+                 "degree": int(form[2])}
+    assert real_lines(component, ["x", "y", "z"], 1, True) == real
+
+
+def test_the_watt_six_bar_modes_read_apart():
+    """Shown in full (wrapped), V1 and V2 no longer read alike, and each mode's
+    generators are there exactly as Singular gave them."""
+    report = recorded("watt-six-bar-double-parallelogram")
+    text = TerminalFormatter(width=100).format(report)
+    table = text.split("Motion modes (4, irreducible over Q)\n", 1)[1].split("\n\n", 1)[0]
+    rows = re.split(r"\n(?=V\d )", table.split("\n", 2)[2])
+    shown = [" ".join(" ".join(line[25:].split()) for line in row.split("\n")) for row in rows]
+    assert shown == [", ".join(m.generators) for m in report.modes]
+    assert len(set(shown)) == 4
+    assert "..." not in table and max(len(line) for line in table.split("\n")) <= 100
+    wide = TerminalFormatter(width=None).format(report)
+    assert len(wide.split("Motion modes (4")[1].split("\n\n")[0].split("\n")) == 7
+
+
+def test_empty_sections_say_none():
+    text = TerminalFormatter().format(recorded("slider-crank"))
+    assert "\nSingular points\nnone: every mode is smooth and no two modes meet\n" in text
+    assert "The c-space has no singular point." in text
+
+
+def test_the_summary_and_glossary_come_first():
+    text = TerminalFormatter().format(recorded("slider-crank-two-circles"))
+    assert text.index("Glossary: c-space = ") < text.index("Summary") < text.index("Motion modes")
+    assert ("Summary\n2 operation modes, each of 1 DOF, all of them motions of the real "
+            "mechanism.\nV1 and V2 meet at q1.1 (tangential, i = 2) and q1.2 (tangential, "
+            "i = 2).\nTangential meetings, where the mechanism can change mode smoothly: "
+            "V1-V2 at q1.1 and q1.2.\n") in text
+
+
+def test_markdown_has_the_transition_graph_as_mermaid():
+    markdown_it = pytest.importorskip("markdown_it")
+    md = markdown_it.MarkdownIt("commonmark").enable("table")
+    fences = {}
+    for name in ("slider-crank-two-circles", "four-bar-equal-links"):
+        tokens = md.parse(MarkdownFormatter().format(recorded(name)))
+        fences[name] = [t.content for t in tokens if t.type == "fence" and t.info == "mermaid"]
+    assert fences["slider-crank-two-circles"] == [
+        'graph LR\n  V1(["V1: 1 DOF"])\n  V2(["V2: 1 DOF"])\n'
+        '  V1 ===|"q1.1: i = 2, tangential"| V2\n  V1 ===|"q1.2: i = 2, tangential"| V2\n']
+    assert '  V2 ---|"q3: i = 1"| V3\n' in fences["four-bar-equal-links"][0]
+
+
+class _Tty(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_colour_only_on_a_terminal_and_not_with_no_color(monkeypatch):
+    report = recorded("slider-crank-two-circles")
+    monkeypatch.delenv("NO_COLOR", raising=False)
+    coloured = TerminalFormatter.for_stream(_Tty()).format(report)
+    assert "\x1b[1mSummary\x1b[0m" in coloured and "\x1b[32mtangential\x1b[0m" in coloured
+    assert "\x1b" not in TerminalFormatter.for_stream(io.StringIO()).format(report)
+    monkeypatch.setenv("NO_COLOR", "1")
+    assert "\x1b" not in TerminalFormatter.for_stream(_Tty()).format(report)
+
+
+def test_mmode_report_renders_every_format(tmp_path):
+    for fmt in ("terminal", "markdown", "json", "html"):
+        out = io.StringIO()
+        assert run_report(REPORTS / "four-bar-equal-links.json", output_format=fmt,
+                          out=out) == 0
+        assert "4-bar linkage with equal links" in out.getvalue()
+
+
+def mmode(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "mmode", *args], capture_output=True,
+                          text=True, **kw)
+
+
+def test_mmode_report_refuses_what_is_no_report(tmp_path):
+    (tmp_path / "a.json").write_text("{")
+    (tmp_path / "b.json").write_text('{"x": 1}')
+    (tmp_path / "c.json").write_text('{"schema_version": 7, "modes": []}')
+    for name, message in [
+            ("a.json", "mmode: {}: not JSON (Expecting property name enclosed in double "
+                       "quotes: line 1 column 2 (char 1))"),
+            ("b.json", "mmode: {}: not an mmode analysis report (no schema_version)"),
+            ("c.json", "mmode: {}: schema_version 7, this mmode reads version 1"),
+            ("none.json", "mmode: {}: cannot read it: No such file or directory")]:
+        r = mmode("report", str(tmp_path / name))
+        assert (r.returncode, r.stderr) == (2, message.format(tmp_path / name) + "\n")
+
+
+def test_a_spec_on_stdin_is_named_stdin_in_messages():
+    r = mmode("analyze", "-", input="name: x\nvariables: [x]\nequations:\n  - x + z\n")
+    assert (r.returncode, r.stderr) == (
+        2, "mmode: <stdin>:4:5: equations[0]: undefined symbol 'z' (column 5 of the "
+           "equation)\n")
+
+
+@pytest.mark.singular
+def test_a_spec_on_stdin_is_analysed():
+    spec = (ROOT / "mechanisms/four-bar-equal-links.yaml").read_text()
+    r = mmode("analyze", "-", "--format", "json", input=spec)
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["mechanism"]["file"] == "<stdin>" and len(data["modes"]) == 3
+
+
+def test_every_json_key_is_in_the_readme():
+    """The README's JSON table names every key of the recorded reports (the keys of
+    timings.runs are the steps' names, which it describes as such)."""
+    readme = (ROOT / "README.md").read_text().split("### JSON", 1)[1].split("\n## ", 1)[0]
+    keys = set()
+
+    def walk(value, parent=None):
+        if isinstance(value, dict):
+            for k, v in value.items():
+                if parent not in ("runs", "mode_multiplicities"):
+                    keys.add(k)
+                walk(v, k)
+        elif isinstance(value, list):
+            for v in value:
+                walk(v, parent)
+
+    for name in RECORDED:
+        walk(json.loads((REPORTS / f"{name}.json").read_text()))
+    assert sorted(k for k in keys if f"`{k}`" not in readme and f"`{k}[]`" not in readme) == []
+
+
+def test_a_report_of_another_kind_is_bad_input():
+    with pytest.raises(BadOption, match="not a complete mmode analysis report"):
+        Report.from_json({"schema_version": 1, "modes": [{"id": 1}]})
+
+
+def test_the_schema_has_an_id_and_the_readme_shows_the_modeline():
+    from mmode.spec import SPEC_SCHEMA
+    schema = json.loads((ROOT / "mechanisms/spec.schema.json").read_text())
+    assert schema["$id"] == SPEC_SCHEMA["$id"] == "urn:mmode:spec-schema:1"
+    readme = (ROOT / "README.md").read_text()
+    assert "# yaml-language-server: $schema=../mechanisms/spec.schema.json\n" in readme
