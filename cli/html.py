@@ -75,8 +75,13 @@ def draw_figures(data: dict) -> dict:
     except ImportError:
         return {"modes": None, "graph": None, "linkages": [],
                 "note": "no figures: this mmode has no figures module"}
-    return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
-            "linkages": list(linkage_figures(data)), "note": None}
+    try:
+        return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
+                "linkages": list(linkage_figures(data)), "note": None}
+    except Exception as e:  # a drawing bug must not cost the analysis it would show
+        return {"modes": None, "graph": None, "linkages": [],
+                "note": f"the figures could not be drawn ({type(e).__name__}: {e}); "
+                        "please report this with the JSON report"}
 
 
 def write_plots(data: dict, folder: Path) -> list[Path]:

@@ -11,6 +11,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import time
 from html.parser import HTMLParser
 from pathlib import Path
@@ -269,3 +270,52 @@ def test_the_browser_check_sees_errors_and_outside_requests(tmp_path):
     assert "seen" in texts and "notDefined" in texts
     assert "http://127.0.0.1:9/x.png" in facts["requests"]
     assert facts["images"] and not facts["images"][0][2]  # the broken image has no width
+
+
+SVG = '<svg xmlns="http://www.w3.org/2000/svg" width="40" height="30"><rect width="40" height="30"/></svg>'
+
+
+@pytest.fixture
+def fake_figures(monkeypatch):
+    """A stand-in for mmode.figures with its contract: each function takes the report's
+    JSON dict and returns SVG text (linkage_figures: a list of (label, svg))."""
+    import types
+    module = types.ModuleType("mmode.figures")
+    seen = []
+
+    def mode_figure(data):
+        seen.append(data["transition_graph"])
+        return SVG
+
+    module.mode_figure = mode_figure
+    module.transition_graph_figure = lambda data: SVG
+    module.linkage_figures = lambda data: [("q1 <flat>", SVG)]
+    monkeypatch.setitem(sys.modules, "mmode.figures", module)
+    return module, seen
+
+
+def test_figures_are_embedded_and_written(fake_figures, tmp_path):
+    module, seen = fake_figures
+    html = HtmlFormatter().format(recorded("four-bar-equal-links"))
+    assert seen and seen[0]["edges"]  # the JSON dict, with the transition graph
+    uri = "data:image/svg+xml;base64," + base64.b64encode(SVG.encode()).decode()
+    assert html.count(f'src="{uri}"') == 3
+    assert 'alt="the linkage q1 &lt;flat&gt;"' in html
+    out = io.StringIO()
+    assert run_report(REPORTS / "four-bar-equal-links.json", output_format="json",
+                      plots_dir=tmp_path / "plots", out=out) == 0
+    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == [
+        "linkage-q1__flat_.svg", "modes.svg", "transition-graph.svg"]
+    assert (tmp_path / "plots" / "modes.svg").read_text() == SVG
+
+
+def test_a_figure_that_fails_leaves_the_report_and_says_so(fake_figures):
+    module, _ = fake_figures
+
+    def broken(data):
+        raise ValueError("no real points")
+
+    module.mode_figure = broken
+    html = HtmlFormatter().format(recorded("four-bar-equal-links"))
+    assert "the figures could not be drawn (ValueError: no real points)" in html
+    assert "Singular points" in html
