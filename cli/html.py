@@ -10,6 +10,7 @@ It has its own Jinja environment, autoescaped (not the Singular-script environme
 ``summary``: list[str], the analysis in sentences (:func:`mmode.report.summary`);
 ``glossary``: str;
 ``angle_names``: list[str], the joint angles' names (empty without ``angles``);
+``held``: list[str], per mode what it keeps fixed ('' if nothing read off);
 ``points``: list of {``point``: the JSON point, ``angles``: list[str] (degrees, or
     empty at a complex point), ``components``: list of {``component``, ``words``: str,
     real or complex}};
@@ -32,7 +33,8 @@ from pathlib import Path
 
 import jinja2
 
-from .report import GLOSSARY, Formatter, _real_lines_words, printable, summary
+from .report import (GLOSSARY, Formatter, _real_lines_words, held_constant, printable,
+                     summary)
 from .results import Report, angle_name, joint_angles
 
 SCRIPTS_HINT = ("The JSON report does not keep the Singular scripts: run `mmode analyze "
@@ -145,6 +147,7 @@ class HtmlFormatter(Formatter):
         return html_environment().get_template("report.html.j2").render(
             report=data, summary=summary(report), glossary=GLOSSARY,
             angle_names=[angle_name(pair) for pair in report.angles], points=points,
+            held=[held_constant(report, m) for m in report.modes],
             figures=figures, scripts=kept_scripts(self.scripts_dir),
             scripts_hint=SCRIPTS_HINT)
 

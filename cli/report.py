@@ -157,6 +157,25 @@ def summary(report: Report) -> list[str]:
     return out
 
 
+def held_constant(report: Report, mode) -> str:
+    """What a mode keeps fixed, in the linkage's terms where it can be read off its
+    generators: joint angles (both c and s fixed: locked at that angle) and other
+    variables at a rational value; '' if nothing."""
+    import math
+    from .results import constant_values
+    from .polynomials import fraction_text
+    values = constant_values(mode.generators, report.variables)
+    said, paired = [], set()
+    for c, s in report.angles:
+        if c in values and s in values:
+            degrees = math.degrees(math.atan2(values[s], values[c]))
+            said.append(f"{angle_name((c, s))} = {degrees:.4g}°")
+            paired |= {c, s}
+    said += [f"{printable(v)} = {fraction_text(x)}" for v, x in values.items()
+             if v not in paired]
+    return ", ".join(said)
+
+
 def colour_enabled(stream) -> bool:
     """Colour on a terminal, unless NO_COLOR is set (https://no-color.org)."""
     return (not os.environ.get("NO_COLOR") and hasattr(stream, "isatty") and stream.isatty())
@@ -276,6 +295,10 @@ class _TextFormatter(Formatter):
             for word, meaning in REAL_NOTES.items():
                 if word in shown:
                     out.append(f"  real = {word}: {meaning}")
+            for m in report.modes:
+                held = held_constant(report, m)
+                if held:
+                    out.append(f"  V{m.id} keeps {held} throughout its motion")
             for m in report.modes:
                 for c in m.singular_locus:
                     out.append(f"  singular locus of V{m.id}: dimension {c.dimension}: "

@@ -321,6 +321,24 @@ def _substitute(p, values: dict, n: int):
     return out
 
 
+def constant_values(generators, variables) -> dict:
+    """The variables a mode's generators fix to a rational value (a generator
+    a*v + b), by name."""
+    from .polynomials import ExprError, parse_polynomial
+    values = {}
+    for g in generators:
+        try:
+            p = parse_polynomial(g, variables, source="singular")
+        except ExprError:
+            continue
+        used = p.variables_used()
+        if p.degree() == 1 and len(used) == 1:
+            (v,) = used
+            coefficient = next(c for e, c in p.terms.items() if e[v] == 1)
+            values[variables[v]] = -p.terms.get((0,) * len(variables), Fraction(0)) / coefficient
+    return values
+
+
 _MEET = re.compile(r"modes (\d+) and (\d+) meet")
 
 

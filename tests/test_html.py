@@ -319,3 +319,17 @@ def test_a_figure_that_fails_leaves_the_report_and_says_so(fake_figures):
     html = HtmlFormatter().format(recorded("four-bar-equal-links"))
     assert "the figures could not be drawn (ValueError: no real points)" in html
     assert "Singular points" in html
+
+
+@pytest.mark.singular
+def test_analyze_html_with_kept_scripts_includes_them(tmp_path):
+    from conftest import ROOT
+    from mmode.cli import run_analyze
+    out = io.StringIO()
+    assert run_analyze(ROOT / "mechanisms/four-bar-equal-links.yaml", output_format="html",
+                       keep_scripts=tmp_path / "keep", out=out) == 0
+    (run,) = (tmp_path / "keep").iterdir()
+    names = sorted(p.name for p in run.glob("*.sing"))
+    html = out.getvalue()
+    assert names and all(f"<summary><code>{n}</code></summary>" in html for n in names)
+    assert "does not keep the Singular scripts" not in html

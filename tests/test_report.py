@@ -290,13 +290,15 @@ def test_the_watt_six_bar_modes_read_apart():
     report = recorded("watt-six-bar-double-parallelogram")
     text = TerminalFormatter(width=100).format(report)
     table = text.split("Motion modes (4, irreducible over Q)\n", 1)[1].split("\n\n", 1)[0]
+    table = "\n".join(line for line in table.split("\n") if not line.startswith("  V"))
     rows = re.split(r"\n(?=V\d )", table.split("\n", 2)[2])
     shown = [" ".join(" ".join(line[25:].split()) for line in row.split("\n")) for row in rows]
     assert shown == [", ".join(m.generators) for m in report.modes]
     assert len(set(shown)) == 4
     assert "..." not in table and max(len(line) for line in table.split("\n")) <= 100
     wide = TerminalFormatter(width=None).format(report)
-    assert len(wide.split("Motion modes (4")[1].split("\n\n")[0].split("\n")) == 7
+    assert re.findall(r"^V\d   .*$", wide, re.M) == [
+        f"V{m.id}    1    yes     yes   " + ", ".join(m.generators) for m in report.modes]
 
 
 def test_empty_sections_say_none():
@@ -417,3 +419,13 @@ def test_the_schema_has_an_id_and_the_readme_shows_the_modeline():
     assert schema["$id"] == SPEC_SCHEMA["$id"] == "urn:mmode:spec-schema:1"
     readme = (ROOT / "README.md").read_text()
     assert "# yaml-language-server: $schema=../mechanisms/spec.schema.json\n" in readme
+
+
+def test_what_a_mode_keeps_fixed_is_said_in_joint_angles():
+    """The paper's 4-bar: V1 = V(s2, c2 - 1, ...) keeps theta2 = 0; the Watt six-bar's V1
+    (both couplers parallel to the ground) and V2 (only the second) read apart."""
+    four = TerminalFormatter().format(recorded("four-bar-equal-links"))
+    assert "  V1 keeps θ2 = 0° throughout its motion\n" in four
+    watt = TerminalFormatter().format(recorded("watt-six-bar-double-parallelogram"))
+    assert "  V1 keeps θ_coupler1 = 0°, θ_coupler2 = 0° throughout its motion\n" in watt
+    assert "  V2 keeps θ_coupler2 = 0° throughout its motion\n" in watt
