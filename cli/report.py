@@ -514,8 +514,9 @@ class MarkdownFormatter(_TextFormatter):
 
     def table(self, header, rows) -> list[str]:
         esc = [[str(c).replace("|", "\\|") for c in r] for r in rows]
+        # The blank line ends the table: a text line right after it would be a row.
         return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + \
-            ["| " + " | ".join(r) + " |" for r in esc]
+            ["| " + " | ".join(r) + " |" for r in esc] + [""]
 
     def format(self, report: Report) -> str:
         # Markdown needs blank lines around tables and hard breaks between lines

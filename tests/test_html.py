@@ -333,3 +333,13 @@ def test_analyze_html_with_kept_scripts_includes_them(tmp_path):
     html = out.getvalue()
     assert names and all(f"<summary><code>{n}</code></summary>" in html for n in names)
     assert "does not keep the Singular scripts" not in html
+
+
+def test_a_partial_report_says_what_is_missing():
+    report = recorded("four-bar-equal-links")
+    report.status, report.message = "timeout", "the points step hit --timeout 1 s"
+    report.singular_points, report.not_computed = [], ["where V1 and V2 meet"]
+    text = " ".join(" ".join(parsed(HtmlFormatter().format(report)).text).split())
+    assert "INCOMPLETE: the points step hit --timeout 1 s" in text
+    assert "Singular points none found before the limit." in text
+    assert "Not computed What is not shown here is unknown, not absent: where V1 and V2 meet" in text

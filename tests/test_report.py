@@ -429,3 +429,11 @@ def test_what_a_mode_keeps_fixed_is_said_in_joint_angles():
     watt = TerminalFormatter().format(recorded("watt-six-bar-double-parallelogram"))
     assert "  V1 keeps θ_coupler1 = 0°, θ_coupler2 = 0° throughout its motion\n" in watt
     assert "  V2 keeps θ_coupler2 = 0° throughout its motion\n" in watt
+
+
+def test_markdown_tables_end_before_the_text_after_them():
+    markdown_it = pytest.importorskip("markdown_it")
+    md = markdown_it.MarkdownIt("commonmark").enable("table")
+    html = md.render(MarkdownFormatter().format(recorded("four-bar-equal-links")))
+    assert "<td>V1 keeps" not in html and "<p>V1 keeps θ2 = 0° throughout its motion" in html
+    assert html.count("<tr>") == 1 + 3 + 1 + 3 + 1 + 3  # modes, points, joint angles
