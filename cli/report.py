@@ -133,7 +133,10 @@ def summary(report: Report) -> list[str]:
             how = {True: f"tangential, i = {e['value']}",
                    False: f"transversal, i = {e['value']}"}.get(e["tangential"], "")
             where.append(place + (f" ({how})" if how else ""))
-        out.append(f"{a} and {b} meet at {_ids(where)}.")
+        at = [w for w in where if not w.startswith("along")]
+        along = [w for w in where if w.startswith("along")]
+        out.append(f"{a} and {b} meet " + " and ".join(
+            filter(None, ["at " + _ids(at) if at else "", _ids(along)])) + ".")
     if len(modes) > 1 and not by_pair:
         out.append("No two modes meet" + (" (as far as computed)." if report.not_computed
                                           else "."))
@@ -145,9 +148,14 @@ def summary(report: Report) -> list[str]:
             places.setdefault(f"{e['modes'][0]}-{e['modes'][1]}", []).append(e["at"])
         out.append("Tangential meetings, where the mechanism can change mode smoothly: "
                    + "; ".join(f"{pair} at {_ids(at)}" for pair, at in places.items()) + ".")
-    elif by_pair:
-        out.append("No real meeting is tangential: to change mode the mechanism must pass "
-                   "through a meeting point where the modes cross.")
+    undecided = [e["at"] for e in graph["edges"] if e["tangential"] is None]
+    if not tangential and any(e["tangential"] is False for e in graph["edges"]):
+        out.append(f"No {'determined' if undecided else 'real'} meeting is tangential: to "
+                   "change mode the mechanism must pass through a meeting point where the "
+                   "modes cross.")
+    if undecided:
+        out.append(f"Tangential or transversal: not determined at {_ids(undecided)} "
+                   "(where modes meet along a curve or surface, or a time limit cut it off).")
     alone = [p for p in report.singular_points if len(p.modes) == 1 and not p.generic_point_of]
     for p in alone:
         out.append(f"V{p.modes[0]} is singular at {p.id}"

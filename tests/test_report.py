@@ -204,7 +204,7 @@ from dataclasses import replace  # noqa: E402
 from conftest import FIXTURES  # noqa: E402
 from mmode.cli import run_report  # noqa: E402
 from mmode.errors import BadOption  # noqa: E402
-from mmode.results import real_lines  # noqa: E402
+from mmode.results import SingularSetPart, real_lines  # noqa: E402
 
 REPORTS = FIXTURES / "reports"
 RECORDED = sorted(p.stem for p in REPORTS.glob("*.json"))
@@ -437,3 +437,19 @@ def test_markdown_tables_end_before_the_text_after_them():
     html = md.render(MarkdownFormatter().format(recorded("four-bar-equal-links")))
     assert "<td>V1 keeps" not in html and "<p>V1 keeps θ2 = 0° throughout its motion" in html
     assert html.count("<tr>") == 1 + 3 + 1 + 3 + 1 + 3  # modes, points, joint angles
+
+
+def test_the_summary_of_modes_meeting_along_surfaces():
+    """Kong's 3-RER: modes of 4 and 3 DOF meeting along 2-dimensional parts, where no
+    intersection multiplicity is defined (a constructed report: no Singular)."""
+    report = recorded("four-bar-equal-links")
+    report.modes[2].dimension = 3
+    report.singular_set = [SingularSetPart(["x"], 2, ["modes 1 and 3 meet"])]
+    report.singular_points = report.singular_points[:1]
+    from mmode.report import summary
+    text = "\n".join(summary(report))
+    assert "3 operation modes, of 3 (V3) and 1 (V1, V2) DOF" in text
+    assert "V1 and V3 meet along the 2-dimensional part S1 of the singular set." in text
+    assert "Tangential or transversal: not determined at S1" in text
+    assert "No determined meeting is tangential" in text  # V1-V2 at q1: transversal
+
