@@ -157,4 +157,6 @@ def _cone_words(component, variables, point) -> str:
     if component.dimension == 1 and component.degree:
         lines = f"{component.degree} line{'s' if component.degree > 1 else ''} over C"
         return f"{lines}, {words}" if words else f"{lines}; real or complex: not determined"
+    if component.degree == 1:
+        return f"linear, {words}" if words else "linear; real or complex: not determined"
     return words or "real or complex: not determined"

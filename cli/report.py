@@ -135,8 +135,11 @@ def summary(report: Report) -> list[str]:
             where.append(place + (f" ({how})" if how else ""))
         at = [w for w in where if not w.startswith("along")]
         along = [w for w in where if w.startswith("along")]
+        dof = {f"V{m.id}": m.dimension for m in modes}
+        change = (f" (the DOF changes there, {dof[a]} to {dof[b]})" if dof[a] != dof[b]
+                  else "")
         out.append(f"{a} and {b} meet " + " and ".join(
-            filter(None, ["at " + _ids(at) if at else "", _ids(along)])) + ".")
+            filter(None, ["at " + _ids(at) if at else "", _ids(along)])) + change + ".")
     if len(modes) > 1 and not by_pair:
         out.append("No two modes meet" + (" (as far as computed)." if report.not_computed
                                           else "."))
@@ -217,11 +220,14 @@ def _verdict(im) -> str:
 
 def _real_lines_words(component, variables, point) -> str:
     """', all real' / ', 1 of them real' / ', none real: complex' for a cone component's
-    lines, '' where not determined."""
+    lines, ', real' for a linear space at a real point, '' where not determined."""
     from dataclasses import asdict
     from .results import real_lines
+    if component.dimension > 1:
+        # A linear space (degree 1) over the point's field, which is real at a real point.
+        return ", real" if component.degree == 1 and point.real else ""
     count = real_lines(asdict(component), variables, point.field.degree, point.real)
-    if count is None or component.dimension != 1:
+    if count is None:
         return ""
     if count == component.degree:
         return ", real" if count == 1 else ", all real"

@@ -449,7 +449,8 @@ def test_the_summary_of_modes_meeting_along_surfaces():
     from mmode.report import summary
     text = "\n".join(summary(report))
     assert "3 operation modes, of 3 (V3) and 1 (V1, V2) DOF" in text
-    assert "V1 and V3 meet along the 2-dimensional part S1 of the singular set." in text
+    assert ("V1 and V3 meet along the 2-dimensional part S1 of the singular set (the DOF "
+            "changes there, 1 to 3).") in text
     assert "Tangential or transversal: not determined at S1" in text
     assert "No determined meeting is tangential" in text  # V1-V2 at q1: transversal
 
