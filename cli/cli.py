@@ -145,9 +145,9 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
         out.write(OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded))
         if plots_dir is not None:
             from .html import write_plots
-            written = write_plots(loaded.to_json(), Path(plots_dir))
+            written, why_none = write_plots(loaded.to_json(), Path(plots_dir))
             say(f"{len(written)} figure{'s' if len(written) != 1 else ''} written to "
-                f"{plots_dir}" if written else "no figures drawn (no figures module)")
+                f"{plots_dir}" if written else f"--plots: {why_none}")
         return EXIT_OK
 
     return at_the_boundary(_writing(work))

@@ -74,9 +74,10 @@ def draw_figures(data: dict) -> dict:
     """The SVG figures of :mod:`mmode.figures` (another module; absent: none drawn)."""
     try:
         from .figures import linkage_figures, mode_figure, transition_graph_figure
-    except ImportError:
-        return {"modes": None, "graph": None, "linkages": [],
-                "note": "no figures: this mmode has no figures module"}
+    except ImportError as e:
+        why = ("this mmode has no figures module" if e.name == "mmode.figures" else
+               f"{e} (the figures need matplotlib: pip install 'mmode[plot]')")
+        return {"modes": None, "graph": None, "linkages": [], "note": f"no figures: {why}"}
     try:
         return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
                 "linkages": list(linkage_figures(data)), "note": None}
@@ -86,8 +87,9 @@ def draw_figures(data: dict) -> dict:
                         "please report this with the JSON report"}
 
 
-def write_plots(data: dict, folder: Path) -> list[Path]:
-    """The figures as SVG files in ``folder``; the paths written."""
+def write_plots(data: dict, folder: Path) -> tuple[list[Path], str | None]:
+    """The figures as SVG files in ``folder``: the paths written, and why there are
+    none where there are none."""
     figures = draw_figures(data)
     folder.mkdir(parents=True, exist_ok=True)
     written = []
@@ -99,7 +101,7 @@ def write_plots(data: dict, folder: Path) -> list[Path]:
             path = folder / f"{name}.svg"
             path.write_text(svg, encoding="utf-8")
             written.append(path)
-    return written
+    return written, figures["note"] or (None if written else "nothing to draw")
 
 
 def kept_scripts(folder: Path | None) -> list[dict]:
