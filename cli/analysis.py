@@ -457,7 +457,7 @@ def _points_of(a: Analysis, orbit: Orbit, index: int,
         points.append(SingularPoint(
             id=f"q{index}.{r + 1}", orbit=index, coordinates=exact,
             numeric=[_num(z) for z in numeric], real=real,
-            field=Field(degree, minpoly_text, root_text, _num(root)),
+            field=Field(degree, minpoly_text, root_text, _num(root), a.generator),
             sources=orbit.sources))
     return points
 
@@ -1061,4 +1061,5 @@ def build_report(a: Analysis) -> Report:
         methods={"decomposition": a.algorithm_used or a.options.algorithm,
                  "singular_locus": "Jacobian criterion per mode, after elimpart",
                  "points": "primitive element and shape lemma over Q"},
-        message=a.message, not_computed=a.not_computed)
+        message=a.message, not_computed=a.not_computed,
+        angles=[list(pair) for pair in m.angles])

@@ -512,6 +512,13 @@ def run_sweep_command(spec, *, plot_file=None, specs_dir=None, jobs=None, cache_
     return at_the_boundary(_writing(work))
 
 
+@cli.command()
+def schema():
+    """Print the JSON Schema of mechanism specs."""
+    from .spec import schema_json
+    click.echo(schema_json(), nl=False)
+
+
 def main():
     """Click without its own handling of Ctrl-C (it says 'Aborted!' and exits 1):
     an interrupt between our boundaries reaches mmode.entry, which exits 130."""

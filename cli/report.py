@@ -339,7 +339,8 @@ class _TextFormatter(Formatter):
             for p in points:
                 row = [p.id, "(" + ", ".join(p.coordinates) + ")"]
                 if with_a:
-                    row.append(f"a = {p.field.root_numeric}" if p.field.degree > 2 else "")
+                    row.append(f"{p.field.generator} = {p.field.root_numeric}"
+                               if p.field.degree > 2 else "")
                 rows.append(row + ["yes" if p.real else "no",
                                    ", ".join(f"V{m}" for m in p.modes),
                                    "" if p.multiplicity is None else str(p.multiplicity),
@@ -372,9 +373,9 @@ class _TextFormatter(Formatter):
                     out.append(f"Multiplicity of V: {p.multiplicity} (Hilbert-Samuel, counts the "
                                f"top-dimensional modes through the point); {mults}")
                 if p.field.degree > 1:
-                    roots = ", ".join(f"a = {q.field.root if q.field.degree == 2 else q.field.root_numeric}"
+                    roots = ", ".join(f"{q.field.generator} = {q.field.root if q.field.degree == 2 else q.field.root_numeric}"
                                       f" at {q.id}" for q in points if q.orbit == p.orbit)
-                    out.append(f"Field: Q(a), {p.field.minpoly} = 0 ({roots}); the results "
+                    out.append(f"Field: Q({p.field.generator}), {p.field.minpoly} = 0 ({roots}); the results "
                                "hold at each conjugate point")
                 if p.tangent_cone:
                     tc = p.tangent_cone
@@ -384,7 +385,7 @@ class _TextFormatter(Formatter):
                     desc = " ∪ ".join(
                         ("(L%d)^%d" % (k, c.multiplicity) if c.multiplicity > 1 else f"L{k}")
                         for k, c in enumerate(comps, start=1))
-                    field = "Q" if p.field.degree == 1 else "Q(a)"
+                    field = "Q" if p.field.degree == 1 else f"Q({p.field.generator})"
                     lines = sum(c.degree for c in comps if c.dimension == 1)
                     over_c = (f"; {lines} line{'s' if lines != 1 else ''} over C" if lines and
                               all(c.dimension == 1 for c in comps) else "")

@@ -70,6 +70,7 @@ class Field:
     minpoly: str | None
     root: str | None
     root_numeric: str | None
+    generator: str = "a"  # the name minpoly is written in (alpha where a variable is a)
 
 
 @dataclass

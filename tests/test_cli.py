@@ -119,3 +119,9 @@ def test_progress_goes_to_stderr_and_leaves_the_report_alone():
     assert lines[0] == "mmode: motion modes, singular loci, where modes meet ..."
     assert any(re.fullmatch(r"mmode: singular points: \d+\.\d\d s", line) for line in lines)
     assert plain.stderr == ""  # not a terminal: no progress unless asked
+
+
+def test_schema_command_prints_the_schema_file():
+    r = mmode("schema")
+    assert r.returncode == 0
+    assert r.stdout == (ROOT / "mechanisms" / "spec.schema.json").read_text()
