@@ -30,6 +30,9 @@ class Mode:
     real_motion: bool | None = None
     # True: the mode has real points; False: it has none (complex only); None: not decided.
     real_points: bool | None = None
+    # Real points of a curve or surface mode, for its pictures (lists of floats in
+    # the variables' order); None: not sampled.
+    real_samples: list | None = None
 
 
 @dataclass

@@ -1,0 +1,474 @@
+"""Real sample points of the 1- and 2-dimensional modes: what the mode plots draw.
+
+Not a grid: each sample is a real point of an exact section of the mode by planes
+(an angle theta = t, i.e. the line s*cos t - c*sin t = 0 of its (c, s) plane, or a
+coordinate v = t), solved in Singular (shape basis), its real roots counted
+exactly and found numerically, then refined by Newton's method on the mode's
+generators.  Sections are also taken close to every real singular point, on both
+sides and along every coordinate, so that each branch through it shows.  A picture,
+not a result: the stage is bounded on its own and a limit keeps what was found.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+
+from . import numberfield as nf
+# The shape-basis helpers of the points stage: the same bases are read here.
+from .analysis import Analysis, _candidates, _ideal_text, _read_shape, _univariate
+from .errors import ResourceLimit, SingularFailed
+from .polynomials import Poly
+
+SAMPLE_SECONDS = 60.0  # like the real-points certificate: min(--timeout, this)
+MAX_SAMPLES = 400  # per mode
+NEAR_SHARE = 0.4  # of MAX_SAMPLES at most for the points close to singular points
+CURVE_SECTIONS = 120  # sections along a curve, shared by its coordinates
+MIN_STEPS = 16  # sections per coordinate at least (angle: half a turn)
+SURFACE_STEPS = 14  # per side of the sections of a surface by a pair of planes
+NEAR_ANGLES = (0.2, 0.05, 0.01)  # radians either side of a singular point
+NEAR_FRACTIONS = (0.1, 0.03, 0.01)  # of a coordinate's range, either side
+RESIDUAL = 1e-10  # the largest |generator| / its largest coefficient a sample may have
+
+
+@dataclass(frozen=True)
+class Coordinate:
+    """What a plane fixes: an angle (indices of c and s) or one variable."""
+
+    c: int
+    s: int | None = None  # None: the variable c itself
+
+    def value(self, point) -> float:
+        if self.s is None:
+            return point[self.c]
+        return math.atan2(point[self.s], point[self.c])
+
+    def plane(self, n: int, t: float) -> Poly:
+        """The plane that fixes this coordinate at (a rational near) t."""
+        if self.s is None:
+            return Poly.var(n, self.c) - Poly.const(n, Fraction(t).limit_denominator(500))
+        # theta = t or t + pi: s*(1 - u^2) - c*2u = 0 with u = tan(t/2) rational
+        t = (t + math.pi / 2) % math.pi - math.pi / 2  # in [-pi/2, pi/2): |u| <= 1
+        u = Fraction(math.tan(t / 2)).limit_denominator(100)
+        return Poly.var(n, self.s).scale(1 - u * u) - Poly.var(n, self.c).scale(2 * u)
+
+
+def sample_real_modes(a: Analysis) -> Analysis:
+    """Real sample points (at most MAX_SAMPLES) of every real curve and surface mode
+    on ``mode.real_samples``, in the user's variable order."""
+    todo = [k for k, m in enumerate(a.modes) if m.dimension in (1, 2)
+            and m.real_motion is not False and m.real_points is not False]
+    if not todo:
+        return a
+    n = len(a.names)
+    deadline = a.deadline(min(a.options.timeout, SAMPLE_SECONDS))
+    coordinates = _coordinates(a)
+    singular = _real_singular_points(a)
+    found: dict[int, tuple[list, list]] = {k: ([], []) for k in todo}  # near, along
+    # First pass: angles (bounded), points close to singular points, coarse values of
+    # the other coordinates and, on surfaces, which pairs of planes cut finitely.
+    plans = {k: _first_plan(a, k, coordinates, singular) for k in todo}
+    values = _run(a, plans, deadline, "sample")
+    _collect(a, plans, values, found, deadline)
+    # Second pass: the other coordinates over the range the first pass saw.
+    plans = {k: _second_plan(a, k, coordinates, singular, found[k], values, plans[k])
+             for k in todo}
+    plans = {k: p for k, p in plans.items() if p["sections"]}
+    if plans and time.monotonic() < deadline:
+        _collect(a, plans, _run(a, plans, deadline, "sample2"), found, deadline)
+    for k in todo:
+        a.modes[k].real_samples = _choose(*found[k])
+    return a
+
+
+def _coordinates(a: Analysis) -> list[Coordinate]:
+    """The declared angles, then every variable in no angle."""
+    index = {v: i for i, v in enumerate(a.mechanism.variables)}
+    out, used = [], set()
+    for c, s in a.mechanism.angles:
+        out.append(Coordinate(index[c], index[s]))
+        used |= {index[c], index[s]}
+    return out + [Coordinate(i) for i in range(len(a.names)) if i not in used]
+
+
+def _real_singular_points(a: Analysis) -> list[tuple[list[float], set[int]]]:
+    """(numeric coordinates, ids of the modes through it; empty: not known)."""
+    out = []
+    for orbit in a.orbits:
+        for point in orbit.points:
+            if point.real:
+                try:
+                    out.append(([float(x) for x in point.numeric], set(point.modes)))
+                except ValueError:
+                    continue  # inf, or a number past the floats
+    return out
+
+
+def _on_mode(a: Analysis, k: int, singular):
+    """The real singular points on mode k (all of them where the local analysis did
+    not say which modes pass: a section that misses costs little)."""
+    return [q for q, modes in singular if not modes or k + 1 in modes]
+
+
+def _spread(count: int) -> list[float]:
+    """count fractions in (0, 1), coarse to fine: any first part is evenly spread.
+    Offset from the rational values (0, 1/2) where singular points like to sit."""
+    bits = max(1, (count - 1).bit_length())
+    order = sorted(range(count), key=lambda i: int(f"{i:0{bits}b}"[::-1], 2))
+    return [(i + 0.4142) / count for i in order]
+
+
+def _near_values(coordinate: Coordinate, q: list[float], width: float) -> list[float]:
+    centre = coordinate.value(q)
+    steps = NEAR_ANGLES if coordinate.s is not None else [f * width for f in NEAR_FRACTIONS]
+    return [centre + sign * d for d in steps for sign in (1, -1)]
+
+
+def _first_plan(a: Analysis, k: int, coordinates, singular) -> dict:
+    n, mode = len(a.names), a.modes[k]
+    near, along, probes = [], [], []
+    points = _on_mode(a, k, singular)
+    if mode.dimension == 1:
+        for q in points:
+            for coordinate in coordinates:
+                width = 2.0 if coordinate.s is None else math.pi
+                near += [[coordinate.plane(n, t)] for t in _near_values(coordinate, q, width)]
+        angles = [c for c in coordinates if c.s is not None]
+        others = [c for c in coordinates if c.s is None]
+        steps = _steps(len(coordinates))
+        along = _round_robin(
+            [[[c.plane(n, -math.pi / 2 + math.pi * f)] for f in _spread(steps)]
+             for c in angles] +
+            [[[c.plane(n, t)] for t in _coarse()] for c in others])
+    else:
+        pairs = [(i, j) for i in range(len(coordinates)) for j in range(i + 1, len(coordinates))]
+        pairs = pairs[:15]
+        probes = [[coordinates[i].plane(n, 0.3131), coordinates[j].plane(n, -0.2718)]
+                  for i, j in pairs]
+    return {"near": near, "sections": near + along, "probes": probes,
+            "pairs": pairs if mode.dimension == 2 else []}
+
+
+def _steps(coordinates: int) -> int:
+    return max(MIN_STEPS, CURVE_SECTIONS // max(1, coordinates))
+
+
+def _coarse() -> list[float]:
+    """Values of an unbounded coordinate, from small to large, to find its range."""
+    return [0.0123] + [sign * x for x in (0.31, 1.07, 3.3, 9.7, 31.0) for sign in (1, -1)]
+
+
+def _round_robin(lists):
+    out = []
+    for group in zip(*lists) if lists and all(len(x) == len(lists[0]) for x in lists) else []:
+        out += group
+    if not out:  # unequal lengths: interleave by position
+        longest = max((len(x) for x in lists), default=0)
+        out = [x[i] for i in range(longest) for x in lists if i < len(x)]
+    return out
+
+
+def _second_plan(a: Analysis, k: int, coordinates, singular, found, values, first) -> dict:
+    n, mode = len(a.names), a.modes[k]
+    near, sections = [], []
+    points = _on_mode(a, k, singular)
+    seen = [p for group in found for p in group] + points
+    if mode.dimension == 1:
+        for c in coordinates:
+            if c.s is not None or not seen or len(found[1]) >= MAX_SAMPLES // 2:
+                continue
+            lo, hi = _range(c, seen)
+            sections.append([[c.plane(n, lo + (hi - lo) * f)]
+                             for f in _spread(_steps(len(coordinates)))])
+        return {"near": [], "sections": _round_robin(sections), "probes": []}
+    finite = [pair for p, pair in enumerate(first["pairs"], start=1)
+              if values.get(f"probe.{first['index']}.{p}") == "0"][:2]
+    for i, j in finite:
+        ci, cj = coordinates[i], coordinates[j]
+        ri = _range(ci, seen) if ci.s is None else (-math.pi, math.pi)
+        rj = _range(cj, seen) if cj.s is None else (-math.pi, math.pi)
+        # an angle plane fixes theta mod pi: half a turn covers the whole turn
+        ri = (-math.pi / 2, math.pi / 2) if ci.s is not None else ri
+        rj = (-math.pi / 2, math.pi / 2) if cj.s is not None else rj
+        grid = [(fi, fj) for fi in _spread(SURFACE_STEPS) for fj in _spread(SURFACE_STEPS)]
+        sections.append([[ci.plane(n, ri[0] + (ri[1] - ri[0]) * fi),
+                          cj.plane(n, rj[0] + (rj[1] - rj[0]) * fj)] for fi, fj in grid])
+        for q in points:
+            wi, wj = ri[1] - ri[0], rj[1] - rj[0]
+            near += [[ci.plane(n, ti), cj.plane(n, tj)]
+                     for ti in _near_values(ci, q, wi)[:4] for tj in _near_values(cj, q, wj)[:4]]
+    return {"near": near, "sections": near + _round_robin(sections), "probes": []}
+
+
+def _range(c: Coordinate, points) -> tuple[float, float]:
+    """The values a variable takes on the points seen, widened a little (and at
+    least to a width of 2, if it took one value only: a coarse guess)."""
+    if not points:
+        return (-3.0, 3.0)
+    values = [c.value(p) for p in points]
+    lo, hi = min(values), max(values)
+    pad = max(0.05 * (hi - lo), 1e-3)
+    return (lo - pad, hi + pad) if hi > lo else (lo - 1.0, hi + 1.0)
+
+
+def _run(a: Analysis, plans: dict, deadline: float, label: str) -> dict:
+    """One Singular run for all the modes' sections, within what is left of the
+    stage's time; a limit or a failure keeps whatever was printed."""
+    modes = []
+    for m, (k, plan) in enumerate(plans.items(), start=1):
+        plan["index"] = m
+        modes.append({"prime": _ideal_text(a, a.mode_ideals[k]),
+                      "sections": [_ideal_text(a, planes) for planes in plan["sections"]],
+                      "probes": [_ideal_text(a, planes) for planes in plan["probes"]]})
+    left = deadline - time.monotonic()
+    if left <= 0.5:
+        return {}
+    try:
+        return a.run("sample.sing.j2", label, timeout=left, modes=modes,
+                     candidates=_ideal_text(a, _candidates(len(a.names))))
+    except ResourceLimit as e:  # a picture: what was found is kept, nothing is missing
+        a.note_values(e.values)
+        a.timings[e.step] = e.seconds
+        return e.values
+    except SingularFailed:
+        return {}
+
+
+def _collect(a: Analysis, plans: dict, values: dict, found: dict, deadline: float) -> None:
+    """The real points of every solved section, refined, into found[k] (near, along)."""
+    n = len(a.names)
+    seen = {k: {tuple(round(v, 7) for v in p) for group in found[k] for p in group}
+            for k in plans}
+    for k, plan in plans.items():
+        system = _System(a.mode_ideals[k], n)
+        near_count = len(plan["near"])
+        for s in range(1, len(plan["sections"]) + 1):
+            if s > near_count and len(found[k][1]) >= MAX_SAMPLES:
+                break  # the sections come coarse to fine: enough of them is an even spread
+            text = values.get(f"s.{plan['index']}.{s}")
+            if text is None:
+                continue
+            if time.monotonic() > deadline:
+                return
+            try:
+                minpoly, coords = _shape(a, text, n)
+                roots = _real_roots(_squarefree(minpoly), deadline)
+            except (SingularFailed, TimeoutError, OverflowError, ZeroDivisionError):
+                continue
+            for root in roots:
+                point = system.refine([_evaluate(g, root) for g in coords])
+                key = point and tuple(round(v, 7) for v in point)
+                if point is not None and key not in seen[k]:
+                    seen[k].add(key)  # dependent planes cut the same points
+                    found[k][0 if s <= near_count else 1].append(point)
+
+
+_TERM = re.compile(r"([+-]?)(?:(\d+)(?:/(\d+))?\*?)?(?:(v)(\d+)|(T)(?:\^(\d+))?)?")
+
+
+def _shape(a: Analysis, text: str, n: int):
+    """(m(T), [g_i(T)]) of a shape basis m(T), c*v_i - c*g_i(T) as Singular prints it.
+    Its coefficients run to hundreds of digits: a reader of this one form is ten
+    times faster than the general parser, which is the fallback for anything else."""
+    minpoly, coords = None, [None] * n
+    for part in text.split(","):
+        terms, position = [], 0
+        while position < len(part):
+            m = _TERM.match(part, position)
+            if not m or m.end() == position or (m.group(2) is None and m.group(4) is None
+                                                and m.group(6) is None):
+                return _read_shape(a.parse(text, ("T",)), n)
+            sign, num, den, v, i, t, power = m.groups()
+            c = Fraction(int(num or 1), int(den or 1)) * (-1 if sign == "-" else 1)
+            terms.append((c, int(i) - 1 if v else None, int(power or 1) if t else 0))
+            position = m.end()
+        linear = [(c, i) for c, i, _ in terms if i is not None]
+        g = [Fraction(0)] * (max(k for _, i, k in terms if i is None) + 1 if
+                             any(i is None for _, i, _ in terms) else 1)
+        for c, i, k in terms:
+            if i is None:
+                g[k] += c
+        if not linear:
+            minpoly = g
+        elif len(linear) == 1 and 0 <= linear[0][1] < n:
+            (c, i), = linear
+            coords[i] = [-x / c for x in g]
+        else:
+            return _read_shape(a.parse(text, ("T",)), n)
+    if minpoly is None or any(c is None for c in coords):
+        raise SingularFailed("sample", "the primitive-element basis is not in shape form")
+    return minpoly, coords
+
+
+def _real_roots(p: list[Fraction], deadline: float) -> list[float]:
+    """The real roots, as many as Sturm counts, numerically: Aberth's iteration cut
+    short (Newton on the generators polishes them; its rounding floor would
+    otherwise keep it going for all its 500 rounds)."""
+    count = nf.real_root_count(p, deadline)
+    if not count:
+        return []
+    roots = sorted(nf.complex_roots(p, iterations=60, deadline=deadline), key=lambda z: abs(z.imag))
+    return [z.real for z in roots[:count]]
+
+
+def _evaluate(g, x: float) -> float:
+    try:
+        return float(nf.evaluate([float(c) for c in g], x))
+    except OverflowError:
+        return math.nan
+
+
+def _squarefree(p: list[Fraction]) -> list[Fraction]:
+    """p / gcd(p, p'): a section tangent to the mode has a double root."""
+    p = list(p)
+    while len(p) > 1 and p[-1] == 0:
+        p.pop()
+    g = _gcd(p, [i * c for i, c in enumerate(p)][1:])
+    return _divide(p, g) if len(g) > 1 else p
+
+
+def _gcd(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
+    while len(b) > 1 or (b and b[0] != 0):
+        a, b = b, _remainder(a, b)
+    return a
+
+
+def _remainder(a, b):
+    a = list(a)
+    while len(a) >= len(b) and any(a):
+        q = a[-1] / b[-1]
+        shift = len(a) - len(b)
+        for i, c in enumerate(b):
+            a[shift + i] -= q * c
+        a.pop()
+        while len(a) > 1 and a[-1] == 0:
+            a.pop()
+    while len(a) > 1 and a[-1] == 0:
+        a.pop()
+    return a or [Fraction(0)]
+
+
+def _divide(a, b):
+    a, out = list(a), [Fraction(0)] * (len(a) - len(b) + 1)
+    for shift in range(len(a) - len(b), -1, -1):
+        q = a[shift + len(b) - 1] / b[-1]
+        out[shift] = q
+        for i, c in enumerate(b):
+            a[shift + i] -= q * c
+    return out
+
+
+class _System:
+    """A mode's generators and their derivatives, in floats, for Newton's method."""
+
+    def __init__(self, generators: list[Poly], n: int):
+        self.f = [self._compile(p) for p in generators]
+        self.df = [[self._compile(_derivative(p, i)) for i in range(n)] for p in generators]
+        self.scale = [max((abs(c) for c, _ in f), default=1.0) for f in self.f]
+
+    @staticmethod
+    def _compile(p: Poly):
+        return [(float(c), [(i, k) for i, k in enumerate(e) if k]) for e, c in p.terms.items()]
+
+    @staticmethod
+    def _value(terms, x) -> float:
+        total = 0.0
+        for c, powers in terms:
+            for i, k in powers:
+                c *= x[i] ** k
+            total += c
+        return total
+
+    def residual(self, x) -> float:
+        """The largest |generator| at x, each over its largest coefficient."""
+        return max((abs(self._value(f, x)) / scale for f, scale in zip(self.f, self.scale)),
+                   default=0.0)
+
+    def refine(self, x: list[float]) -> list[float] | None:
+        """A nearby point where every generator is below RESIDUAL (relative to its
+        coefficients) and that stays near x; None if Newton's method does not get
+        there (a spurious root, or one too far off in floats)."""
+        if not all(math.isfinite(v) for v in x):
+            return None
+        start = list(x)
+        for _ in range(6):
+            values = [self._value(f, x) for f in self.f]
+            if max(abs(v) / scale for v, scale in zip(values, self.scale)) < 1e-15:
+                break
+            step = _least_norm([[self._value(d, x) for d in row] for row in self.df], values)
+            x = [xi - di for xi, di in zip(x, step)]
+            if not all(math.isfinite(v) for v in x):
+                return None
+            if max(map(abs, step), default=0.0) < 1e-15 * (1 + max(map(abs, x))):
+                break
+        x = [v + 0.0 for v in x]  # no -0.0 in the report
+        if self.residual(x) > RESIDUAL or \
+                math.dist(x, start) > 1e-6 * (1 + math.hypot(*start)):
+            return None
+        return x
+
+
+def _derivative(p: Poly, i: int) -> Poly:
+    out = {}
+    for e, c in p.terms.items():
+        if e[i]:
+            d = list(e)
+            d[i] -= 1
+            out[tuple(d)] = c * e[i]
+    return Poly(p.nvars, out)
+
+
+def _least_norm(rows: list[list[float]], rhs: list[float]) -> list[float]:
+    """The least-norm solution of rows * x = rhs over a maximal set of independent
+    rows (Gram-Schmidt; redundant generators are dropped, not averaged)."""
+    basis, lower, kept = [], [], []
+    for r, row in enumerate(rows):
+        norm = math.sqrt(sum(v * v for v in row))
+        if norm == 0:
+            continue
+        coefficients = [sum(a * b for a, b in zip(row, q)) for q in basis]
+        w = list(row)
+        for coefficient, q in zip(coefficients, basis):
+            w = [a - coefficient * b for a, b in zip(w, q)]
+        length = math.sqrt(sum(v * v for v in w))
+        if length <= 1e-9 * norm:
+            continue
+        basis.append([v / length for v in w])
+        lower.append(coefficients + [length])
+        kept.append(r)
+    y = []
+    for coefficients, r in zip(lower, kept):
+        y.append((rhs[r] - sum(c * v for c, v in zip(coefficients, y))) / coefficients[-1])
+    out = [0.0] * len(rows[0]) if rows else []
+    for yk, q in zip(y, basis):
+        out = [a + yk * b for a, b in zip(out, q)]
+    return out
+
+
+def _choose(near: list, along: list) -> list[list[float]]:
+    """At most MAX_SAMPLES distinct points: those close to singular points (up to
+    their share), then the others in the order found (coarse to fine)."""
+    out, seen = [], set()
+
+    def take(points, limit):
+        for p in points:
+            if len(out) >= limit:
+                return
+            key = tuple(round(v, 7) for v in p)
+            if key not in seen:
+                seen.add(key)
+                out.append(p)
+
+    take(_thin(near, int(MAX_SAMPLES * NEAR_SHARE)), MAX_SAMPLES)
+    take(along, MAX_SAMPLES)
+    return out
+
+
+def _thin(points: list, limit: int) -> list:
+    if len(points) <= limit:
+        return points
+    step = len(points) / limit
+    return [points[int(i * step)] for i in range(limit)]
