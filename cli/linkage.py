@@ -43,7 +43,7 @@ def loop_equations(spec: dict, max_variables: int = 200):
                                        f"(2 a body, 1 a prismatic joint), more than {max_variables}"))
     if problems:
         raise ValueError(problems)
-    equations, unplaced, unguided = _close_loops(ground, bodies, sliders, variables)
+    equations, unplaced, unguided, _ = _close_loops(ground, bodies, sliders, variables)
     for name in unplaced:
         problems.append(LinkageProblem(_ROOT + ("bodies", name),
                                        "this body is not connected to the ground"))
@@ -57,6 +57,26 @@ def loop_equations(spec: dict, max_variables: int = 200):
     if not out:
         raise ValueError(_no_loop(ground, bodies, sliders, equations))
     return variables, [(f"c_{b}", f"s_{b}") for b in bodies], out
+
+
+def linkage_drawing(spec: dict, variables: list[str]):
+    """The linkage's picture (a :class:`mmode.drawing.Drawing`): every named point's
+    position as polynomials in ``variables`` (as the loop equations place it), each
+    body's points joined in the order given, the ground points, and the guides of
+    prismatic joints.  Call it on a spec that :func:`loop_equations` accepted."""
+    from .drawing import Drawing
+    ground, bodies, sliders = _read(spec, [])
+    *_, position = _close_loops(ground, bodies, sliders, variables)
+    points = {p: xy for p, xy in position.items() if p[0] not in "@#"}
+    links = []
+    for names in bodies.values():
+        names = list(names)
+        links += [(names[k], names[k + 1]) for k in range(len(names) - 1)]
+        if len(names) > 2:
+            links.append((names[-1], names[0]))  # a plate: its outline
+    lines = [guide for guide in (position.get(f"#guide{k}") for k in range(len(sliders)))
+             if guide is not None]
+    return Drawing(points=points, links=links, ground=list(ground), lines=lines)
 
 
 def _number(problems, keys, text) -> Fraction | None:
@@ -111,7 +131,8 @@ def _read(spec, problems):
 
 def _close_loops(ground, bodies, sliders, variables):
     """Walk from the ground: the pairs of loop-closure equations, the bodies and
-    the prismatic joints (by index) that the walk did not reach."""
+    the prismatic joints (by index) that the walk did not reach, and where the walk
+    placed each point (and, under ``#guide<k>``, each guide's point and direction)."""
     n = len(variables)
     index = {v: i for i, v in enumerate(variables)}
 
@@ -159,6 +180,7 @@ def _close_loops(ground, bodies, sliders, variables):
             (ox, oy), (ux, uy) = slider["through"], slider["direction"]
             if guide == "ground":
                 xy = (const(ox) + t.scale(ux), const(oy) + t.scale(uy))
+                position[f"#guide{k}"] = ((const(ox), const(oy)), (const(ux), const(uy)))
             else:
                 # through/direction are in the guide body's frame, about its first point
                 g0, (gx, gy) = next(iter(bodies[guide].items()))
@@ -166,10 +188,13 @@ def _close_loops(ground, bodies, sliders, variables):
                 bx, by = position[g0]
                 lx, ly = const(ox - gx) + t.scale(ux), const(oy - gy) + t.scale(uy)
                 xy = (bx + c * lx - s * ly, by + s * lx + c * ly)
+                gx0, gy0 = const(ox - gx), const(oy - gy)
+                position[f"#guide{k}"] = ((bx + c * gx0 - s * gy0, by + s * gx0 + c * gy0),
+                                          (c.scale(ux) - s.scale(uy), s.scale(ux) + c.scale(uy)))
             place(slider["point"], xy)
             del pending_sliders[k]
             progress = True
-    return equations, list(pending), list(pending_sliders)
+    return equations, list(pending), list(pending_sliders), position
 
 
 def _no_loop(ground, bodies, sliders, equations) -> list[LinkageProblem]:

@@ -17,7 +17,8 @@ from pathlib import Path
 import yaml
 
 from .errors import SpecError
-from .linkage import loop_equations
+from .drawing import Drawing, read_drawing
+from .linkage import linkage_drawing, loop_equations
 from .polynomials import (IDENTIFIER, Budget, ExprError, Poly, exact_rational, format_poly,
                           parse_polynomial, shown)
 
@@ -35,6 +36,36 @@ _RATIONAL = r"-?[0-9]{1,1000}(/[0-9]{1,1000}|\.[0-9]{1,1000})?"
 _BODY = r"[A-Za-z][A-Za-z0-9_]{0,29}"
 _POINT = {"type": "array", "minItems": 2, "maxItems": 2,
           "items": {"type": ["integer", "number", "string"], "pattern": f"^{_RATIONAL}$"}}
+
+_EXPRESSION = {"type": ["string", "integer", "number"]}
+DRAWING_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "description": ("How to draw the mechanism (optional; planar_linkage specs are drawn "
+                    "from their bodies): planar points as polynomial expressions of the "
+                    "variables and parameters, the links between them, fixed pivots and "
+                    "circles, and the coordinates of the mode plot."),
+    "properties": {
+        "points": {"type": "object", "propertyNames": {"pattern": f"^{_NAME}$"},
+                   "additionalProperties": {"type": "array", "minItems": 2, "maxItems": 2,
+                                            "items": _EXPRESSION},
+                   "description": "NAME: [x, y], each a polynomial expression"},
+        "links": {"type": "array", "items": {"type": "array", "minItems": 2, "maxItems": 2,
+                                             "items": {"type": "string",
+                                                       "pattern": f"^{_NAME}$"}},
+                  "description": "pairs of points joined by a bar"},
+        "ground": {"type": "array", "items": {"type": "string", "pattern": f"^{_NAME}$"},
+                   "description": "points fixed to the ground (drawn as pivots)"},
+        "circles": {"type": "array", "items": {"type": "array", "minItems": 3, "maxItems": 3,
+                                               "items": _EXPRESSION},
+                    "description": "fixed circles [centre x, centre y, radius] (a slot, say)"},
+        "axes": {"type": "array", "minItems": 2, "maxItems": 2,
+                 "items": {"type": "string", "pattern": f"^{_NAME}$"},
+                 "description": ("the two coordinates of the mode plot: variables or angles "
+                                 "(theta1 for the pair [c1, s1], theta_crank for "
+                                 "[c_crank, s_crank], else theta<k> for the k-th pair)")},
+    },
+}
 
 EXPECTED_SCHEMA = {
     "type": "object",
@@ -135,6 +166,7 @@ SPEC_SCHEMA = {
                         "variable": {"type": "string", "pattern": f"^{_NAME}$"}}}},
             },
         },
+        "drawing": DRAWING_SCHEMA,
         "expected": EXPECTED_SCHEMA,
     },
 }
@@ -154,6 +186,7 @@ class Mechanism:
     parameters: dict[str, Fraction] = field(default_factory=dict)
     expected: dict = field(default_factory=dict)
     path: str = ""
+    drawing: Drawing | None = None  # planar joint positions, for pictures
 
 
 class _SpecLoader(yaml.SafeLoader):
@@ -548,6 +581,9 @@ def _parse_tree(root, filename: str) -> Mechanism:
             pc, ps = Poly.var(n, variables.index(c)), Poly.var(n, variables.index(s))
             equations.append(pc * pc + ps * ps - Poly.const(n, 1))
             texts.append(f"{c}^2 + {s}^2 - 1")
+    drawing = read_drawing(raw.get("drawing") if variables_ok else None, variables,
+                           parameters, angles, err,
+                           linkage_drawing(linkage, variables) if generated else None)
     if v.problems:
         raise SpecError(v.problems)
     if all(p.constant_value() is not None for p in equations):
@@ -556,7 +592,7 @@ def _parse_tree(root, filename: str) -> Mechanism:
     return Mechanism(name=raw["name"], variables=variables, equations=equations,
                      equation_texts=texts, description=raw.get("description", ""),
                      source=raw.get("source", ""), angles=angles, parameters=parameters,
-                     expected=raw.get("expected") or {}, path=filename)
+                     expected=raw.get("expected") or {}, path=filename, drawing=drawing)
 
 
 def schema_json() -> str:

@@ -26,3 +26,7 @@ expected:
       tangent_cone_components: [1, 1]
       intersection_multiplicities: [1]
       tangential_pairs: 0
+drawing:                        # the links as the equations have them: O -> A -> B -> D
+  points: {O: [0, 0], A: [c1, s1], B: [c1 + c2, s1 + s2], D: [1, 0]}
+  links: [[O, A], [A, B], [B, D]]
+  ground: [O, D]

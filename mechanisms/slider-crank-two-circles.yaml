@@ -36,3 +36,9 @@ expected:
       tangent_cone_components: [2]
       intersection_multiplicities: [2]
       tangential_pairs: 1
+drawing:                        # the slider B = (x, y) = A + (c2, s2) in its two-circle slot
+  points: {O: [0, 0], A: [c1, s1], B: [x, y]}
+  links: [[O, A], [A, B]]
+  ground: [O]
+  circles: [[1, r, r], [1, -r, r]]
+  axes: [x, y]
