@@ -162,13 +162,9 @@ def _coarse() -> list[float]:
 
 
 def _round_robin(lists):
-    out = []
-    for group in zip(*lists) if lists and all(len(x) == len(lists[0]) for x in lists) else []:
-        out += group
-    if not out:  # unequal lengths: interleave by position
-        longest = max((len(x) for x in lists), default=0)
-        out = [x[i] for i in range(longest) for x in lists if i < len(x)]
-    return out
+    """The lists' items taking turns (first of each, then second of each, ...)."""
+    longest = max((len(x) for x in lists), default=0)
+    return [x[i] for i in range(longest) for x in lists if i < len(x)]
 
 
 def _second_plan(a: Analysis, k: int, coordinates, singular, found, values, first) -> dict:
@@ -217,17 +213,19 @@ def _range(c: Coordinate, points) -> tuple[float, float]:
 def _run(a: Analysis, plans: dict, deadline: float, label: str) -> dict:
     """One Singular run for all the modes' sections, within what is left of the
     stage's time; a limit or a failure keeps whatever was printed."""
-    modes = []
+    modes, turns = [], []
     for m, (k, plan) in enumerate(plans.items(), start=1):
         plan["index"] = m
         modes.append({"prime": _ideal_text(a, a.mode_ideals[k]),
-                      "sections": [_ideal_text(a, planes) for planes in plan["sections"]],
                       "probes": [_ideal_text(a, planes) for planes in plan["probes"]]})
+        turns.append([(m, s, _ideal_text(a, planes))
+                      for s, planes in enumerate(plan["sections"], start=1)])
+    sections = _round_robin(turns)
     left = deadline - time.monotonic()
     if left <= 0.5:
         return {}
     try:
-        return a.run("sample.sing.j2", label, timeout=left, modes=modes,
+        return a.run("sample.sing.j2", label, timeout=left, modes=modes, sections=sections,
                      candidates=_ideal_text(a, _candidates(len(a.names))))
     except ResourceLimit as e:  # a picture: what was found is kept, nothing is missing
         a.note_values(e.values)
