@@ -78,7 +78,7 @@ def read_drawing(raw: dict, variables: list[str], parameters: dict, angles, err,
         pair = [expression(v, ("drawing", "points", name, i)) for i, v in enumerate(xy)]
         if None not in pair:
             out.points[name] = tuple(pair)
-    known = set(out.points)
+    known = set(out.points) | set(raw.get("points") or {})  # a bad point: said once
     for i, link in enumerate(raw.get("links") or []):
         if link is None or None in link:
             continue
