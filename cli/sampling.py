@@ -293,7 +293,10 @@ def _shape(a: Analysis, text: str, n: int):
             minpoly = g
         elif len(linear) == 1 and 0 <= linear[0][1] < n:
             (c, i), = linear
-            coords[i] = [-x / c for x in g]
+            # floats are all the coordinates need (Newton polishes them); exact
+            # quotients of these integers would cost more than the rest together
+            coords[i] = [(-x.numerator * c.denominator) / (x.denominator * c.numerator)
+                         for x in g]
         else:
             return _read_shape(a.parse(text, ("T",)), n)
     if minpoly is None or any(c is None for c in coords):
@@ -319,13 +322,40 @@ def _evaluate(g, x: float) -> float:
         return math.nan
 
 
+_PRIME = 2**31 - 1
+
+
 def _squarefree(p: list[Fraction]) -> list[Fraction]:
-    """p / gcd(p, p'): a section tangent to the mode has a double root."""
+    """p / gcd(p, p'): a section tangent to the mode has a double root.  Most are
+    squarefree, which gcd(p, p') = 1 modulo a prime proves cheaply."""
     p = list(p)
     while len(p) > 1 and p[-1] == 0:
         p.pop()
+    modular = [c.numerator * pow(c.denominator, -1, _PRIME) % _PRIME
+               if c.denominator % _PRIME else None for c in p]
+    if None not in modular and modular[-1] and \
+            len(_gcd_mod(modular, [i * c % _PRIME for i, c in enumerate(modular)][1:])) == 1:
+        return p
     g = _gcd(p, [i * c for i, c in enumerate(p)][1:])
     return _divide(p, g) if len(g) > 1 else p
+
+
+def _gcd_mod(a: list[int], b: list[int]) -> list[int]:
+    """gcd of two polynomials modulo _PRIME (coefficients lowest first)."""
+    def trim(q):
+        while len(q) > 1 and q[-1] == 0:
+            q.pop()
+        return q
+    a, b = trim(list(a)), trim(list(b))
+    while b != [0]:
+        inverse = pow(b[-1], -1, _PRIME)
+        while len(a) >= len(b) and a != [0]:
+            q, shift = a[-1] * inverse % _PRIME, len(a) - len(b)
+            for i, c in enumerate(b):
+                a[shift + i] = (a[shift + i] - q * c) % _PRIME
+            a = trim(a[:-1] or [0]) if a[-1] == 0 else trim(a)
+        a, b = b, a
+    return a
 
 
 def _gcd(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
