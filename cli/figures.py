@@ -334,12 +334,15 @@ def _linkage_fig(drawing, configuration, title: str, colour: str, limits):
             ax.plot([where[a][0], where[b][0]], [where[a][1], where[b][1]], color=colour,
                     linewidth=width, alpha=0.55 + 0.45 * k / max(1, len(links) - 1),
                     solid_capstyle="round", zorder=2)
+    together: dict[tuple, list[str]] = {}  # a folded pose puts joints on one spot
     for name, (x, y) in where.items():
         is_ground = name in ground
         ax.scatter([x], [y], s=70 if is_ground else 36, marker="^" if is_ground else "o",
                    facecolor="#444444" if is_ground else "white", edgecolor="black", zorder=3)
-        ax.annotate(name, (x, y), xytext=(5, 5), textcoords="offset points", fontsize=9,
-                    zorder=4)
+        together.setdefault((round(x, 6), round(y, 6)), []).append(name)
+    for (x, y), names in together.items():
+        ax.annotate(" = ".join(names), (x, y), xytext=(5, 5), textcoords="offset points",
+                    fontsize=9, zorder=4)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
