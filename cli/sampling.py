@@ -17,11 +17,14 @@ import time
 from dataclasses import dataclass
 from fractions import Fraction
 
+from typing import TYPE_CHECKING
+
 from . import numberfield as nf
-# The shape-basis helpers of the points stage: the same bases are read here.
-from .analysis import Analysis, _candidates, _ideal_text, _read_shape, _univariate
 from .errors import ResourceLimit, SingularFailed
 from .polynomials import Poly
+
+if TYPE_CHECKING:  # analysis imports this module for its STAGES
+    from .analysis import Analysis
 
 SAMPLE_SECONDS = 60.0  # like the real-points certificate: min(--timeout, this)
 MAX_SAMPLES = 400  # per mode
@@ -213,6 +216,7 @@ def _range(c: Coordinate, points) -> tuple[float, float]:
 def _run(a: Analysis, plans: dict, deadline: float, label: str) -> dict:
     """One Singular run for all the modes' sections, within what is left of the
     stage's time; a limit or a failure keeps whatever was printed."""
+    from .analysis import _ideal_text
     modes, turns = [], []
     for m, (k, plan) in enumerate(plans.items(), start=1):
         plan["index"] = m
@@ -221,6 +225,7 @@ def _run(a: Analysis, plans: dict, deadline: float, label: str) -> dict:
         turns.append([(m, s, _ideal_text(a, planes))
                       for s, planes in enumerate(plan["sections"], start=1)])
     sections = _round_robin(turns)
+    from .analysis import _candidates
     left = deadline - time.monotonic()
     if left <= 0.5:
         return {}
@@ -253,7 +258,7 @@ def _collect(a: Analysis, plans: dict, values: dict, found: dict, deadline: floa
                 return
             try:
                 minpoly, coords = _shape(a, text, n)
-                roots = _real_roots(_squarefree(minpoly), deadline)
+                roots = _real_roots(minpoly, deadline) if _squarefree(minpoly) else []
             except (SingularFailed, TimeoutError, OverflowError, ZeroDivisionError):
                 continue
             for root in roots:
@@ -271,6 +276,8 @@ def _shape(a: Analysis, text: str, n: int):
     """(m(T), [g_i(T)]) of a shape basis m(T), c*v_i - c*g_i(T) as Singular prints it.
     Its coefficients run to hundreds of digits: a reader of this one form is ten
     times faster than the general parser, which is the fallback for anything else."""
+    # the points stage's reader of the same bases, for any other form
+    from .analysis import _read_shape
     minpoly, coords = None, [None] * n
     for part in text.split(","):
         terms, position = [], 0
@@ -325,19 +332,16 @@ def _evaluate(g, x: float) -> float:
 _PRIME = 2**31 - 1
 
 
-def _squarefree(p: list[Fraction]) -> list[Fraction]:
-    """p / gcd(p, p'): a section tangent to the mode has a double root.  Most are
-    squarefree, which gcd(p, p') = 1 modulo a prime proves cheaply."""
-    p = list(p)
-    while len(p) > 1 and p[-1] == 0:
-        p.pop()
+def _squarefree(p: list[Fraction]) -> bool:
+    """Whether p has no double root, proved by gcd(p, p') = 1 modulo a prime (False
+    also when that prime is unlucky).  A section tangent to the mode has a double
+    root: rare, and skipped (the numeric roots of a double root are poor)."""
     modular = [c.numerator * pow(c.denominator, -1, _PRIME) % _PRIME
                if c.denominator % _PRIME else None for c in p]
-    if None not in modular and modular[-1] and \
-            len(_gcd_mod(modular, [i * c % _PRIME for i, c in enumerate(modular)][1:])) == 1:
-        return p
-    g = _gcd(p, [i * c for i, c in enumerate(p)][1:])
-    return _divide(p, g) if len(g) > 1 else p
+    if None in modular or not modular[-1]:
+        return False
+    derivative = [i * c % _PRIME for i, c in enumerate(modular)][1:]
+    return len(_gcd_mod(modular, derivative)) == 1
 
 
 def _gcd_mod(a: list[int], b: list[int]) -> list[int]:
@@ -353,40 +357,9 @@ def _gcd_mod(a: list[int], b: list[int]) -> list[int]:
             q, shift = a[-1] * inverse % _PRIME, len(a) - len(b)
             for i, c in enumerate(b):
                 a[shift + i] = (a[shift + i] - q * c) % _PRIME
-            a = trim(a[:-1] or [0]) if a[-1] == 0 else trim(a)
+            a = trim(a[:-1] or [0])
         a, b = b, a
     return a
-
-
-def _gcd(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
-    while len(b) > 1 or (b and b[0] != 0):
-        a, b = b, _remainder(a, b)
-    return a
-
-
-def _remainder(a, b):
-    a = list(a)
-    while len(a) >= len(b) and any(a):
-        q = a[-1] / b[-1]
-        shift = len(a) - len(b)
-        for i, c in enumerate(b):
-            a[shift + i] -= q * c
-        a.pop()
-        while len(a) > 1 and a[-1] == 0:
-            a.pop()
-    while len(a) > 1 and a[-1] == 0:
-        a.pop()
-    return a or [Fraction(0)]
-
-
-def _divide(a, b):
-    a, out = list(a), [Fraction(0)] * (len(a) - len(b) + 1)
-    for shift in range(len(a) - len(b), -1, -1):
-        q = a[shift + len(b) - 1] / b[-1]
-        out[shift] = q
-        for i, c in enumerate(b):
-            a[shift + i] -= q * c
-    return out
 
 
 class _System:

@@ -154,10 +154,11 @@ def test_the_least_norm_step_drops_redundant_rows():
     assert step == pytest.approx([1.0, 1.0])
 
 
-def test_the_squarefree_part_of_a_double_root():
-    # (T - 1)^2 (T + 2) = T^3 - 3T + 2 -> (T - 1)(T + 2) = T^2 + T - 2, up to a constant
-    p = sampling._squarefree([Fraction(2), Fraction(-3), Fraction(0), Fraction(1)])
-    assert [c / p[-1] for c in p] == [-2, 1, 1]
+def test_a_double_root_is_told_from_simple_ones():
+    # (T - 1)^2 (T + 2) = T^3 - 3T + 2 has a double root; (T - 1)(T + 2) none
+    assert not sampling._squarefree([Fraction(2), Fraction(-3), Fraction(0), Fraction(1)])
+    assert sampling._squarefree([Fraction(-2), Fraction(1), Fraction(1)])
+    assert sampling._squarefree([Fraction(1, 3), Fraction(7, 2)])
 
 
 def test_spread_is_even_at_every_length():
