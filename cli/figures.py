@@ -137,14 +137,14 @@ def _mode_fig(report: dict, projection=None):
         ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, color="#dddddd", linewidth=0.6, zorder=0)
     ax.set_title(_title(report, "real points of the modes"), fontsize=11, pad=14)
+    if not shown:
+        ax.text(0.5, 0.5, "no sampled real curve or surface mode to show", ha="center",
+                transform=ax.transAxes)
     if ax.get_legend_handles_labels()[0]:
         legend = ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=9,
                            frameon=False)
         for handle in legend.legend_handles[:-1] if spots else legend.legend_handles:
             handle.set_sizes([30])
-    else:
-        ax.text(0.5, 0.5, "no real curve or surface mode to show", ha="center",
-                transform=ax.transAxes)
     fig.tight_layout()
     return fig
 
@@ -281,7 +281,8 @@ def configurations(report: dict) -> list[tuple[str, list[float], int | None]]:
     """(label, configuration, mode id or None): each real singular point, then for each
     sampled mode the sample farthest from every singular point (a typical pose)."""
     points = _real_points(report)
-    out = [(f"{pid} (modes {', '.join(f'V{m}' for m in modes)})" if modes else pid, xy, None)
+    out = [(f"{pid} (mode{'s' if len(modes) > 1 else ''} "
+            f"{', '.join(f'V{m}' for m in modes)})" if modes else pid, xy, None)
            for pid, xy, modes in points]
     for mode in report["modes"]:
         samples = mode.get("real_samples") or []
