@@ -29,6 +29,7 @@ from .render import render_script
 from .results import (Component, Field, IntersectionMultiplicity, Mode, Report,
                       SingularPoint, SingularSetPart, TangentCone)
 from .singular import RunResult, Singular, cpu_count, run_first, run_singular, version_text
+from .drawing import mechanism_json
 from .spec import Mechanism
 
 PORTFOLIO = ("minAssChar", "minAssGTZ")  # raced by --decomposition auto (with minAssSplit)
@@ -44,6 +45,7 @@ class Options:
     keep_dir: Path | None = None
     progress: Callable[[str], None] | None = None  # one line per step, for a person waiting
     multiplicity: str = "auto"  # "delta-adic" or "modular": that route everywhere (cross-checks)
+    pictures: bool = False  # sample the modes' real points for the plots (a stage of its own)
 
 
 @dataclass
@@ -1004,9 +1006,21 @@ STAGE_NAMES = {
     "analyse_points": "tangent cones and intersection multiplicities",
     "certify_real_motions": "real motions",
     "certify_real_points": "real points of the remaining modes",
+    "sample_for_pictures": "real points of the modes, for the plots",
 }
+
+
+def sample_for_pictures(a: Analysis) -> Analysis:
+    """The modes' real points for the plots, only where pictures are asked for (about
+    0.3-3 s a mechanism: not to be paid by every analysis)."""
+    if not a.options.pictures:
+        return a
+    from .sampling import sample_real_modes
+    return sample_real_modes(a)
+
+
 STAGES = (decompose, find_points, analyse_points, certify_real_motions,
-          certify_real_points)
+          certify_real_points, sample_for_pictures)
 
 
 def analyze(mechanism: Mechanism, options: Options) -> Report:
@@ -1014,6 +1028,8 @@ def analyze(mechanism: Mechanism, options: Options) -> Report:
     a = Analysis(mechanism, options)
     say = options.progress or (lambda text: None)
     for stage in STAGES:
+        if stage is sample_for_pictures and not options.pictures:
+            continue  # no progress line for a stage nobody asked for
         name = STAGE_NAMES[stage.__name__]
         say(f"{name} ...")
         start = time.perf_counter()
@@ -1050,7 +1066,7 @@ def build_report(a: Analysis) -> Report:
     m = a.mechanism
     return Report(
         status=a.status,
-        mechanism={"name": m.name, "source": m.source, "file": m.path},
+        mechanism={"name": m.name, "source": m.source, "file": m.path, **mechanism_json(m)},
         variables=list(m.variables),
         equations=[format_poly(p, m.variables) for p in m.equations],
         ideal=a.ideal, modes=a.modes, singular_set=a.singular_set,

@@ -26,7 +26,7 @@ from .errors import (EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_MISMATCH, E
                      EXIT_SINGULAR, SpecError)
 from .expectations import Mismatch, compare
 
-CACHE_SCHEMA = 1
+CACHE_SCHEMA = 2
 
 
 @dataclass(frozen=True)
@@ -111,6 +111,7 @@ def exit_status(results: list[SpecResult]) -> int:
 def cache_key(spec: Path, options: BatchOptions, singular_id: str) -> str | None:
     """A hash of what decides the result, or None when the spec does not parse (it is
     then run, to say why)."""
+    from .drawing import mechanism_json
     from .polynomials import to_singular
     from .spec import load_spec
     try:
@@ -121,7 +122,8 @@ def cache_key(spec: Path, options: BatchOptions, singular_id: str) -> str | None
     blob = {"schema": CACHE_SCHEMA, "mmode": __version__, "singular": singular_id,
             "spec": {"name": m.name, "source": m.source, "description": m.description,
                      "variables": m.variables,
-                     "equations": [to_singular(p, names) for p in m.equations]},
+                     "equations": [to_singular(p, names) for p in m.equations],
+                     **mechanism_json(m)},  # angles and drawing: in the report too
             "options": {"decomposition": options.decomposition,
                         "multiplicity": options.multiplicity}}
     text = json.dumps(blob, sort_keys=True, separators=(",", ":"))

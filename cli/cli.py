@@ -84,12 +84,18 @@ WIDE_HELP = ("Terminal report: never wrap the generators [default: wrapped to th
 @click.option("--keep-scripts", type=click.Path(file_okay=False, path_type=Path),
               help="Write every generated Singular script and its raw output into a "
                    "folder of this run's own under this one.")
+@click.option("--plots", "plots_dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Also write the pictures (the modes' real points, the mode-transition "
+                   "graph, the linkage) as SVG files into this folder.")
+@click.option("--samples", is_flag=True,
+              help="Sample the modes' real points for the pictures even without html or "
+                   "--plots, so that 'mmode report' can draw them later (0.3-3 s more).")
 @analysis_options
 @click.option("--progress/--no-progress", default=None,
               help="Say on stderr which step runs and how long each took "
                    "[default: when stderr is a terminal].")
-def analyze(spec, output_format, wide, keep_scripts, timeout, max_time, memory_limit,
-            singular_path, decomposition, multiplicity, progress):
+def analyze(spec, output_format, wide, keep_scripts, plots_dir, samples, timeout, max_time,
+            memory_limit, singular_path, decomposition, multiplicity, progress):
     """Analyse the mechanism in SPEC (a YAML file, or - for standard input): modes,
     singular points, tangent cones and intersection multiplicities.
 
@@ -101,7 +107,8 @@ def analyze(spec, output_format, wide, keep_scripts, timeout, max_time, memory_l
     sys.exit(run_analyze(spec, output_format=output_format, keep_scripts=keep_scripts,
                          timeout=timeout, max_time=max_time, memory_limit=memory_limit,
                          singular_path=singular_path, decomposition=decomposition,
-                         multiplicity=multiplicity, progress=progress, wide=wide))
+                         multiplicity=multiplicity, progress=progress, wide=wide,
+                         plots_dir=plots_dir, samples=samples))
 
 
 @cli.command()
@@ -144,13 +151,18 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
         loaded = Report.from_json(data, name)
         out.write(OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded))
         if plots_dir is not None:
-            from .html import write_plots
-            written, why_none = write_plots(loaded.to_json(), Path(plots_dir))
-            say(f"{len(written)} figure{'s' if len(written) != 1 else ''} written to "
-                f"{plots_dir}" if written else f"--plots: {why_none}")
+            _write_plots(loaded.to_json(), plots_dir)
         return EXIT_OK
 
     return at_the_boundary(_writing(work))
+
+
+def _write_plots(data: dict, plots_dir) -> None:
+    """--plots DIR of analyze and report: the figures as SVG files, said on stderr."""
+    from .html import write_plots
+    written, why_none = write_plots(data, Path(plots_dir))
+    say(f"{len(written)} figure{'s' if len(written) != 1 else ''} written to "
+        f"{plots_dir}" if written else f"--plots: {why_none}")
 
 
 def say(text: str) -> None:
@@ -198,19 +210,20 @@ def at_the_boundary(work) -> int:
 def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
                 singular_path=None, decomposition="auto", out=None,
                 multiplicity="auto", progress=False, max_time=None, memory_limit=None,
-                wide=False) -> int:
+                wide=False, plots_dir=None, samples=False) -> int:
     """What `mmode analyze` does; returns the exit status."""
     out = out or sys.stdout
     started = time.monotonic()
-    return at_the_boundary(lambda: _analyze(
+    return at_the_boundary(_writing(lambda: _analyze(
         spec, out, started, output_format=output_format, keep_scripts=keep_scripts,
         timeout=timeout, singular_path=singular_path, decomposition=decomposition,
         multiplicity=multiplicity, progress=progress, max_time=max_time,
-        memory_limit=memory_limit, wide=wide))
+        memory_limit=memory_limit, wide=wide, plots_dir=plots_dir, samples=samples)))
 
 
 def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singular_path,
-             decomposition, multiplicity, progress, max_time, memory_limit, wide) -> int:
+             decomposition, multiplicity, progress, max_time, memory_limit, wide, plots_dir,
+             samples) -> int:
     from .singular import WarmStarts, cpu_count, find_singular
     limit = parse_memory_limit(memory_limit, cpu_count())
     warm = None
@@ -243,9 +256,12 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
             say(f"keeping the scripts in {keep_dir}")
         options = Options(singular=singular, algorithm=decomposition,
                           timeout=timeout, keep_dir=keep_dir, multiplicity=multiplicity,
-                          progress=_progress_line if progress else None)
+                          progress=_progress_line if progress else None,
+                          pictures=samples or output_format == "html" or plots_dir is not None)
         report = run(mechanism, options)
         out.write(OutputFormat(output_format).formatter(out, wide, keep_dir).format(report))
+        if plots_dir is not None:
+            _write_plots(report.to_json(), plots_dir)
         if report.status != "ok":
             say(report.message)
             return EXIT_LIMIT

@@ -88,20 +88,16 @@ def draw_figures(data: dict) -> dict:
 
 
 def write_plots(data: dict, folder: Path) -> tuple[list[Path], str | None]:
-    """The figures as SVG files in ``folder``: the paths written, and why there are
-    none where there are none."""
-    figures = draw_figures(data)
-    folder.mkdir(parents=True, exist_ok=True)
-    written = []
-    named = [("modes", figures["modes"]), ("transition-graph", figures["graph"])] + [
-        ("linkage-" + "".join(c if c.isalnum() or c in "._-" else "_" for c in label), svg)
-        for label, svg in figures["linkages"]]
-    for name, svg in named:
-        if svg:
-            path = folder / f"{name}.svg"
-            path.write_text(svg, encoding="utf-8")
-            written.append(path)
-    return written, figures["note"] or (None if written else "nothing to draw")
+    """The figures as SVG and PNG files in ``folder`` (mmode.figures.write_plots): the
+    paths written, and why there are none where there are none."""
+    try:
+        from .figures import write_plots as write
+    except ImportError as e:
+        why = ("this mmode has no figures module" if e.name == "mmode.figures" else
+               f"{e} (the figures need matplotlib: pip install 'mmode[plot]')")
+        return [], why
+    written = write(data, folder)
+    return written, None if written else "nothing to draw"
 
 
 def kept_scripts(folder: Path | None) -> list[dict]:

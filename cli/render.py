@@ -24,6 +24,9 @@ names, integers).  The context each script template expects:
     defer_delta_adic: bool (leave it to a later run), modular: list[{prime: int,
     coordinates: list[str]}] (the delta-adic route modulo these primes instead of over
     the point's field), pairs_only: bool (skip the point's own tangent cone)}
+``sample.sing.j2`` (real points of the modes for the pictures, cli/sampling.py)
+    names, modes: list[{prime, probes}], sections: list[(mode index, section index,
+    planes)], candidates
 Every template also gets step: str and mmode_version: str (``_base.sing.j2``).
 """
 

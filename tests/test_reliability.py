@@ -188,7 +188,7 @@ def test_error_lines_escape_what_the_spec_put_in_them(tmp_path, capsys):
     assert "\x1b" not in err and "\u202e" not in err and "\a" not in err
     assert err == (f"mmode: {spec}:4:1: 'k\\x1b]0;pwned\\x07k\\u202e': unknown key "
                    "(known keys: name, description, source, variables, angles, parameters, "
-                   "equations, planar_linkage, expected)\n")
+                   "equations, planar_linkage, drawing, expected)\n")
 
 
 @pytest.mark.singular
@@ -272,6 +272,8 @@ def test_ctrl_c_at_any_moment_exits_130_with_one_line():
         time.sleep(delay)
         proc.send_signal(signal.SIGINT)
         out, err = proc.communicate(timeout=30)
+        if "init_import_site" in err:
+            continue  # the interpreter's own start, before any code of mmode runs
         assert proc.returncode in (0, 130), (delay, proc.returncode, err)
         assert "Traceback" not in err and "Aborted" not in err, (delay, err)
         if proc.returncode == 130:
