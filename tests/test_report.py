@@ -396,7 +396,7 @@ def test_every_json_key_is_in_the_readme():
     def walk(value, parent=None):
         if isinstance(value, dict):
             for k, v in value.items():
-                if parent not in ("runs", "mode_multiplicities"):
+                if parent not in ("runs", "mode_multiplicities", "points"):  # names of joints
                     keys.add(k)
                 walk(v, k)
         elif isinstance(value, list):
