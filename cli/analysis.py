@@ -977,11 +977,15 @@ def certify_real_points(a: Analysis) -> Analysis:
     except SingularFailed as e:  # an extra: the modes stay undecided, the report stands
         v = {}
         a.message = f"the real-points certificate failed: {e.message()}"
+    cut_off = []
     for k, (_, mode) in enumerate(todo, start=1):
         count = _int(v, f"nearest.{k}.count", -1)
         keys = [f"nearest.{k}.{m}" for m in range(1, count + 1)]
-        if v.get(f"nearest.{k}.generic") != "1" or v.get(f"nearest.{k}.done") != "1":
-            continue  # not finished, or an unlucky centre: left undecided
+        if v.get(f"nearest.{k}.done") != "1":
+            cut_off.append(mode.id)  # not finished: left undecided, and said so
+            continue
+        if v.get(f"nearest.{k}.generic") != "1":
+            continue  # an unlucky centre: left undecided
         def real_roots(key):
             if key not in v:
                 return 0
@@ -991,12 +995,17 @@ def certify_real_points(a: Analysis) -> Analysis:
             counts = [(real_roots(f"{key}.minpoly"), real_roots(f"{key}.singular_minpoly"))
                       for key in keys]
         except TimeoutError:  # left undecided, as when the run does not finish
+            cut_off.append(mode.id)
             continue
         mode.real_points = any(total for total, _ in counts)
         if mode.dimension > 0 and any(total > singular for total, singular in counts):
             mode.real_motion = True  # a real nearest point off the singular locus
         elif mode.dimension > 0 and not mode.real_points:
             mode.real_motion = False
+    if cut_off:
+        a.not_computed.append("whether " + ", ".join(f"V{m}" for m in cut_off) +
+                              f" {'has' if len(cut_off) == 1 else 'have'} real points (the "
+                              f"real-points certificate did not finish within {bound:g} s)")
     return a
 
 

@@ -10,6 +10,7 @@ rerun, or a rerun after a kill, recomputes only what changed or had not finished
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -22,11 +23,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import __version__, processes
-from .errors import (EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_MISMATCH, EXIT_OK,
+from .errors import (BadOption, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_MISMATCH, EXIT_OK,
                      EXIT_SINGULAR, SpecError)
 from .expectations import Mismatch, compare
 
 CACHE_SCHEMA = 2
+# Read once, while the module loads (one thread): os.umask can only be read by setting it.
+_UMASK = os.umask(0o022)
+os.umask(_UMASK)
 
 
 @dataclass(frozen=True)
@@ -119,7 +123,8 @@ def cache_key(spec: Path, options: BatchOptions, singular_id: str) -> str | None
     except SpecError:
         return None
     names = [f"v{k + 1}" for k in range(len(m.variables))]
-    blob = {"schema": CACHE_SCHEMA, "mmode": __version__, "singular": singular_id,
+    blob = {"schema": CACHE_SCHEMA, "mmode": __version__, "code": code_identity(),
+            "singular": singular_id,
             "spec": {"name": m.name, "source": m.source, "description": m.description,
                      "variables": m.variables,
                      "equations": [to_singular(p, names) for p in m.equations],
@@ -128,6 +133,30 @@ def cache_key(spec: Path, options: BatchOptions, singular_id: str) -> str | None
                         "multiplicity": options.multiplicity}}
     text = json.dumps(blob, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()
+
+
+@functools.lru_cache(maxsize=None)
+def code_identity() -> str:
+    """A hash of mmode's own modules and templates: an edited template or stage (an
+    editable install, a development loop) never gets the results of the old one."""
+    digest = hashlib.sha256()
+    package = Path(__file__).parent
+    from . import templates
+    folders = [package, Path(templates.__file__).parent]
+    for path in sorted(p for folder in folders for p in folder.iterdir()
+                       if p.suffix in (".py", ".j2")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
+def check_out_names(specs: list[Path]) -> None:
+    """--out writes <stem>.json: two specs of one stem would overwrite each other."""
+    seen: dict[str, Path] = {}
+    for spec in specs:
+        if spec.stem in seen:
+            raise BadOption(f"--out: {seen[spec.stem]} and {spec} would both be written to "
+                            f"{spec.stem}.json: rename one, or run them apart")
+        seen[spec.stem] = spec
 
 
 def singular_identity(singular_path: str | None) -> str:
@@ -142,12 +171,30 @@ def singular_identity(singular_path: str | None) -> str:
     return f"{singular.path}:{digest.hexdigest()}"
 
 
-def _write_atomically(path: Path, text: str) -> None:
+def complete(report: dict | None) -> bool:
+    """Whether a report holds everything an unbounded run would (only those are
+    cached): status ok, nothing under not_computed, no failed extra, no modular
+    value left unconfirmed by its bounded exact run."""
+    if not report or report.get("status") != "ok" or report.get("message") \
+            or report.get("not_computed"):
+        return False
+    return not any(i.get("modular_primes") and i.get("confirmed") is None
+                   for p in report.get("singular_points", [])
+                   for i in p.get("intersection_multiplicities") or [])
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write text to path through a temporary file beside it, with the mode a plain
+    open() would give (mkstemp's is 0600: a report others could not read)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.fchmod(fd, 0o666 & ~_UMASK)
     with os.fdopen(fd, "w") as f:
         f.write(text)
     os.replace(tmp, path)
+
+
+
 
 
 def default_cache_dir() -> Path:
@@ -171,7 +218,8 @@ def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None
         argv += ["--memory-limit", memory]
     if options.singular_path:
         argv += ["--singular", options.singular_path]
-    env = dict(os.environ, MMODE_CORES=str(cores))
+    # MMODE_BATCH: which batch a child belongs to (for a person, and the tests)
+    env = dict(os.environ, MMODE_CORES=str(cores), MMODE_BATCH=str(os.getpid()))
     start = time.monotonic()
     proc = processes.start(argv, memory_limit=None, cpu_seconds=None, stdin=subprocess.DEVNULL,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
@@ -242,11 +290,13 @@ def analyse_one(spec: Path, options: BatchOptions, *, cores: int, memory: str | 
         result = SpecResult(spec, "ok", EXIT_OK, 0.0, report=cached, cached=True)
     else:
         result = _run_child(spec, options, cores, memory, limit, on_start)
-        if key and result.status == "ok" and result.report is not None:
-            _write_atomically(options.cache_dir / key[:2] / f"{key}.json",
+        if key and result.status == "ok" and complete(result.report):
+            write_atomically(options.cache_dir / key[:2] / f"{key}.json",
                               json.dumps(result.report, sort_keys=True))
+    if result.cached:  # the same analysis, first made from a file of another name
+        result.report.setdefault("mechanism", {})["file"] = str(spec)
     if options.out_dir and result.report is not None:
-        _write_atomically(options.out_dir / f"{spec.stem}.json",
+        write_atomically(options.out_dir / f"{spec.stem}.json",
                           json.dumps(result.report, indent=2, sort_keys=True) + "\n")
     return _check(result, expected) if options.check else result
 
@@ -290,9 +340,9 @@ def run_batch(specs: list[Path], options: BatchOptions,
             t.start()
         for t in threads:
             t.join()
-    finally:  # Ctrl-C, SIGTERM: the children die with the batch
+    finally:  # Ctrl-C, SIGTERM: the children die with the batch, after their cleanup
         stop.set()
-        processes.kill_all()
+        processes.kill_all(grace=2.0)
         for t in threads:
             t.join()
     if failure:

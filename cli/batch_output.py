@@ -4,12 +4,13 @@ from the expectations, JUnit XML, and progress on stderr."""
 from __future__ import annotations
 
 import json
+import re
 import sys
 import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from .batch import SpecResult, summary_of
+from .batch import SpecResult, summary_of, write_atomically
 from .report import printable
 
 COLUMNS = ("mechanism", "modes", "DOF", "singular points", "tangential", "time", "status")
@@ -37,16 +38,30 @@ def table(results: list[SpecResult]) -> str:
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip()
              for row in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))
-    notes = []
-    for r in results:
-        for m in r.mismatches:
-            notes.append(f"{r.spec}: {printable(str(m))}")
-        if r.status not in ("ok", "mismatch") and r.message:
-            notes.append(f"{r.spec}: {printable(r.message)}")
+    notes = problems(results)
     ok = sum(r.status == "ok" for r in results)
     cached = sum(r.cached for r in results)
     total = f"{ok} of {len(results)} ok" + (f", {cached} from the cache" if cached else "")
     return "\n".join(lines + [""] + notes + ([""] if notes else []) + [total]) + "\n"
+
+
+def problems(results: list[SpecResult]) -> list[str]:
+    """One line per difference from the expectations and per spec that did not run."""
+    notes = []
+    for r in results:
+        for m in r.mismatches:
+            notes.append(printable(f"{r.spec}: {m}"))
+        if r.status not in ("ok", "mismatch") and r.message:
+            notes.append(printable(f"{r.spec}: {r.message}"))
+    return notes
+
+
+_XML_INVALID = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ufffe\uffff\ud800-\udfff]")
+
+
+def _xml(text) -> str:
+    """Text XML 1.0 allows (control characters escaped, as printable() writes them)."""
+    return _XML_INVALID.sub(lambda m: f"\\x{ord(m.group()):02x}", str(text))
 
 
 def as_json(results: list[SpecResult]) -> str:
@@ -62,21 +77,22 @@ def write_junit(path: Path, results: list[SpecResult], suite: str = "mmode check
                        errors=str(sum(r.status not in ("ok", "mismatch") for r in results)),
                        time=f"{sum(r.seconds for r in results):.3f}")
     for r in results:
-        case = ET.SubElement(cases, "testcase", classname=f"mmode.{r.spec.parent.name or 'spec'}",
-                             name=r.spec.stem, file=str(r.spec), time=f"{r.seconds:.3f}")
+        case = ET.SubElement(cases, "testcase",
+                             classname=_xml(f"mmode.{r.spec.parent.name or 'spec'}"),
+                             name=_xml(r.spec.stem), file=_xml(r.spec), time=f"{r.seconds:.3f}")
         if r.status == "mismatch":
             text = "\n".join(map(str, r.mismatches))
             ET.SubElement(case, "failure", message=f"{len(r.mismatches)} expectations differ",
-                          type="mismatch").text = text
+                          type="mismatch").text = _xml(text)
         elif r.status != "ok":
-            ET.SubElement(case, "error", message=r.message or r.status, type=r.status).text = \
-                r.message
+            ET.SubElement(case, "error", message=_xml(r.message or r.status),
+                          type=r.status).text = _xml(r.message)
         if r.cached:
             ET.SubElement(case, "system-out").text = "from the cache"
-    tree = ET.ElementTree(ET.Element("testsuites"))
-    tree.getroot().append(cases)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tree.write(path, encoding="utf-8", xml_declaration=True)
+    root = ET.Element("testsuites")
+    root.append(cases)
+    text = ET.tostring(root, encoding="unicode")
+    write_atomically(path, "<?xml version='1.0' encoding='utf-8'?>\n" + text + "\n")
 
 
 class Progress:

@@ -194,6 +194,10 @@ def at_the_boundary(work) -> int:
     except processes.Terminated as e:
         say(f"terminated by {e}")
         return 128 + e.signum
+    except BrokenPipeError:  # `mmode ... | head`: the reader has gone, nothing to say
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # Python's flush at exit must not fail
+        return 128 + 13  # as if killed by SIGPIPE, like any filter
     except Exception as e:  # a bug: say so, with where to look
         import traceback
         from .report import printable
@@ -249,9 +253,9 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
             mechanism = parse_spec_text(read_spec_stdin(), STDIN_NAME)
         else:
             mechanism = load_spec(spec)
+        keep_dir = keep_folder(keep_scripts, mechanism.path)  # bad input before exit 3
         if missing is not None:
             raise missing
-        keep_dir = keep_folder(keep_scripts, mechanism.path)
         if keep_dir is not None:
             say(f"keeping the scripts in {keep_dir}")
         options = Options(singular=singular, algorithm=decomposition,
@@ -415,7 +419,8 @@ def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=
                       max_time=None, memory_limit=None, singular_path=None,
                       decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
     """What `mmode batch` and `mmode check` do; returns the exit status."""
-    from .batch import BatchOptions, default_cache_dir, exit_status, find_specs
+    from .batch import (BatchOptions, check_out_names, default_cache_dir, exit_status,
+                        find_specs)
     from .batch_output import Progress, as_json, table, write_junit
     from .singular import cpu_count
     out = out or sys.stdout
@@ -428,6 +433,8 @@ def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=
             parse_memory_limit(memory_limit, 1)  # a bad size is said before any run
         run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
                            cache_dir=cache_dir)
+        if out_dir:
+            check_out_names(files)
         options = BatchOptions(
             timeout=timeout, max_time=max_time, memory_limit=memory_limit,
             decomposition=decomposition, multiplicity=multiplicity,
@@ -448,6 +455,8 @@ def _writing(work):
     def guarded():
         try:
             return work()
+        except BrokenPipeError:
+            raise  # the reader of stdout has gone: no file to blame
         except OSError as e:
             raise BadOption(f"cannot write {e.filename}: {e.strerror}") from None
     return guarded

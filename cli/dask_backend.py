@@ -189,6 +189,10 @@ def _outcome(distributed, future, spec: Path, seconds: float, retries: int) -> S
                               message=f"the Dask worker running it died, {deaths} "
                                       f"time{'s' if deaths > 1 else ''} (see --retries)")
         tries = retries + 1  # submit(retries=) counted
+        if isinstance(error, OSError):  # --out or the cache cannot be written there
+            return SpecResult(spec, "bad-input", EXIT_BAD_INPUT, seconds,
+                              message=f"cannot write {error.filename} on the Dask worker: "
+                                      f"{error.strerror}")
         return SpecResult(spec, "internal-error", EXIT_INTERNAL, seconds,
                           message=f"its Dask task failed, {tries} time{'s' if tries > 1 else ''}"
                                   f": {type(error).__name__}: {error}")

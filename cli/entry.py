@@ -2,6 +2,7 @@
 the rest load, or after a report was written, exits 130 with one line instead of a
 traceback, click's 'Aborted!' (exit 1) or a bare death by SIGINT."""
 
+import signal
 import sys
 
 
@@ -10,5 +11,16 @@ def main() -> None:
         from .cli import main as run
         run()
     except KeyboardInterrupt:
+        _ignore_interrupts()
         sys.stderr.write("mmode: interrupted\n")
         sys.exit(130)
+    except SystemExit:
+        _ignore_interrupts()
+        raise
+    _ignore_interrupts()
+
+
+def _ignore_interrupts() -> None:
+    # The exit status is decided: a Ctrl-C while Python shuts down (joining threads,
+    # cleaning temporary folders) must not turn it into a death by SIGINT.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)

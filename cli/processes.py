@@ -24,6 +24,7 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 
 try:
     import resource
@@ -34,11 +35,21 @@ CPU_SLACK_SECONDS = 10  # CPU time granted beyond a run's wall-clock limit
 
 
 def memory_total() -> int | None:
-    """Physical memory in bytes, where the system says."""
+    """The memory mmode may use, in bytes: the machine's, or its container's (cgroup
+    v2 memory.max, v1 memory.limit_in_bytes) where that is less."""
     try:
-        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+        total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     except (ValueError, OSError, AttributeError):
-        return None
+        total = None
+    for path in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
+        try:
+            with open(path) as f:
+                text = f.read().strip()
+        except OSError:
+            continue
+        if text.isdigit() and (total is None or int(text) < total):
+            total = int(text)
+    return total
 
 
 def default_memory_limit(processes: int) -> int | None:
@@ -136,12 +147,21 @@ def set_limits(proc: subprocess.Popen, *, memory_limit: int | None,
     """Address-space and CPU-time limits of a running process (Linux's prlimit)."""
     if resource is None or not hasattr(resource, "prlimit"):
         return
+    # Each limit on its own, within the hard limit mmode itself was given (ulimit -v on
+    # a CI runner): one refused must not cost the other.
+    if memory_limit:
+        _limit(proc, resource.RLIMIT_AS, memory_limit, memory_limit)
+    if cpu_seconds:
+        soft = math.ceil(cpu_seconds) + CPU_SLACK_SECONDS
+        _limit(proc, resource.RLIMIT_CPU, soft, soft + 5)
+
+
+def _limit(proc, which: int, soft: int, hard: int) -> None:
+    _, ceiling = resource.getrlimit(which)
+    if ceiling != resource.RLIM_INFINITY:
+        soft, hard = min(soft, ceiling), min(hard, ceiling)
     try:
-        if memory_limit:
-            resource.prlimit(proc.pid, resource.RLIMIT_AS, (memory_limit, memory_limit))
-        if cpu_seconds:
-            soft = math.ceil(cpu_seconds) + CPU_SLACK_SECONDS
-            resource.prlimit(proc.pid, resource.RLIMIT_CPU, (soft, soft + 5))
+        resource.prlimit(proc.pid, which, (soft, hard))
     except (ProcessLookupError, PermissionError, ValueError, OSError):
         pass  # it has exited already, or the system refuses: the other walls stand
 
@@ -166,11 +186,25 @@ def kill_group(proc: subprocess.Popen, grace: float = 1.0) -> None:
     forget(proc)
 
 
-def kill_all() -> None:
-    """SIGKILL every process group mmode started and has not seen end."""
+def kill_all(grace: float = 0.0) -> None:
+    """Kill every process group mmode started and has not seen end: SIGKILL, or with
+    ``grace`` SIGTERM first and SIGKILL to those still there after ``grace`` seconds
+    (an ``mmode analyze`` child then cleans up its own temporary folders)."""
     with _LIVE_LOCK:
         live = list(_LIVE)
         _LIVE.clear()
+    if grace:
+        for proc in live:
+            try:
+                os.killpg(proc.pid, signal.SIGTERM)
+            except (ProcessLookupError, PermissionError):
+                pass
+        deadline = time.monotonic() + grace
+        for proc in live:
+            try:
+                proc.wait(timeout=max(0.0, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                pass
     for proc in live:
         try:
             os.killpg(proc.pid, signal.SIGKILL)

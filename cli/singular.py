@@ -438,6 +438,9 @@ def _parse_output(step, argv, returncode, stdout, stderr, seconds,
 
     if errors:
         raise fail(errors[0].strip())
+    if returncode == -signal.SIGKILL:
+        raise fail("killed by SIGKILL (by the kernel's out-of-memory killer, if the "
+                   "machine or its container ran out of memory; see --memory-limit)")
     if returncode != 0:
         raise fail(f"exit status {returncode}")
     if BEGIN not in stdout or OK not in stdout:

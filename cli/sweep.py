@@ -22,8 +22,10 @@ import yaml
 
 from .batch import BatchOptions, SpecResult, run_batch, summary_of
 from .errors import BadOption, SpecError
+from .report import printable
 
 MAX_COMBINATIONS = 400
+_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,31}$")
 _RATIONAL = re.compile(r"^-?[0-9]{1,30}(/[0-9]{1,30}|\.[0-9]{1,30})?$")
 
 
@@ -91,6 +93,9 @@ def load_sweep(path: Path) -> tuple[dict, list[Axis]]:
                 values = _range(vnode, filename, key)
             else:
                 continue
+            if not _NAME.match(str(knode.value)):
+                raise SpecError([f"{place(filename, knode)}: {key}: not a valid name (a "
+                                 "letter, then letters, digits or _)"])
             axes.append(Axis(str(knode.value), values))
     if not axes:
         raise SpecError([f"{filename}:1:1: parameters: nothing to sweep (give a parameter a "
@@ -176,7 +181,7 @@ def run_sweep(path: Path, options: BatchOptions, work: Path,
 
 def sweep_table(axes: list[Axis], points: list[SweepPoint]) -> str:
     """One row per combination; special values marked with '*'."""
-    head = [a.name for a in axes] + ["modes", "DOF", "singular points", "i_q (tangential)",
+    head = [printable(a.name) for a in axes] + ["modes", "DOF", "singular points", "i_q (tangential)",
                                      "status", ""]
     rows = [head]
     for p in points:
@@ -191,6 +196,9 @@ def sweep_table(axes: list[Axis], points: list[SweepPoint]) -> str:
     lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths).rstrip())
     special = [p for p in points if p.special]
+    from .batch_output import problems
+    notes = problems([p.result for p in points])
+    lines += [""] + notes if notes else []
     lines.append("")
     lines.append(f"{len(special)} special of {len(points)}: the c-space differs there from "
                  "the one at most values" if special else

@@ -78,7 +78,7 @@ def test_a_bad_spec_is_reported_while_the_others_go_on(paper, tmp_path, capsys):
 
 
 def _orphans():
-    """Singular processes whose mmode is gone."""
+    """Singular processes whose mmode is gone, and analyses whose batch is gone."""
     found = set()
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
@@ -86,9 +86,10 @@ def _orphans():
                 env = dict(e.split(b"=", 1) for e in f.read().split(b"\0") if b"=" in e)
         except OSError:
             continue
-        parent = env.get(b"MMODE_PARENT")
-        if parent and not os.path.exists(f"/proc/{int(parent)}"):
-            found.add(int(pid))
+        for tag in (b"MMODE_PARENT", b"MMODE_BATCH"):
+            parent = env.get(tag)
+            if parent and parent.isdigit() and not os.path.exists(f"/proc/{int(parent)}"):
+                found.add(int(pid))
     return found
 
 
@@ -158,3 +159,64 @@ def test_folders_give_their_yaml_files_once_each(tmp_path):
 def test_no_spec_in_the_folder_is_bad_input(tmp_path, capsys):
     assert run_batch_command([tmp_path]) == 2
     assert capsys.readouterr().err == f"mmode: no spec files (*.yaml, *.yml) in {tmp_path}\n"
+
+
+def test_only_complete_reports_are_cached():
+    from mmode.batch import complete
+    ok = {"status": "ok", "message": None, "not_computed": [], "singular_points": [
+        {"intersection_multiplicities": [{"modular_primes": [31991, 31873], "confirmed": True}]}]}
+    assert complete(ok)
+    assert not complete(dict(ok, status="timeout"))
+    assert not complete(dict(ok, message="the real-points certificate failed: ..."))
+    assert not complete(dict(ok, not_computed=["whether V1 has real points (...)"]))
+    unconfirmed = {"intersection_multiplicities": [{"modular_primes": [31991, 31873],
+                                                    "confirmed": None}]}
+    assert not complete(dict(ok, singular_points=[unconfirmed]))
+
+
+def test_two_specs_of_one_name_are_refused_with_out(tmp_path, capsys):
+    for folder in ("a", "b"):
+        (tmp_path / folder).mkdir()
+        shutil.copy(FOUR_BAR, tmp_path / folder / "x.yaml")
+    assert run_batch_command([tmp_path / "a", tmp_path / "b"], out_dir=tmp_path / "out") == 2
+    assert capsys.readouterr().err == (
+        f"mmode: --out: {tmp_path / 'a' / 'x.yaml'} and {tmp_path / 'b' / 'x.yaml'} would "
+        "both be written to x.json: rename one, or run them apart\n")
+
+
+@pytest.mark.singular
+def test_names_are_escaped_the_junit_parses_and_reports_are_readable(tmp_path, capsys):
+    folder = tmp_path / "specs"
+    folder.mkdir()
+    hostile = folder / "x\x1b]0;pwned\x07\x01.yaml"
+    hostile.write_text("name: t\nvariables: [x]\nequations: [y]\n")  # undefined y
+    shutil.copy(FOUR_BAR, folder / "four-bar.yaml")
+    junit, out_dir = tmp_path / "j.xml", tmp_path / "out"
+    old = os.umask(0o022)
+    try:
+        status = run_batch_command([folder], junit=junit, out_dir=out_dir, quiet=True,
+                                   no_cache=True)
+    finally:
+        os.umask(old)
+    assert status == 2
+    text = capsys.readouterr().out
+    assert "\x1b" not in text and "\x07" not in text and "\x01" not in text
+    assert "x\\x1b]0;pwned\\x07\\x01.yaml" in text
+    ET.parse(junit)  # well-formed XML
+    assert (out_dir / "four-bar.json").stat().st_mode & 0o777 == 0o644
+
+
+@pytest.mark.singular
+def test_a_report_from_the_cache_names_its_own_spec(tmp_path, capsys):
+    for name in ("one", "two"):
+        (tmp_path / name).mkdir()
+        shutil.copy(FOUR_BAR, tmp_path / name / f"{name}.yaml")
+    cache = tmp_path / "cache"
+    assert run_batch_command([tmp_path / "one"], cache_dir=cache, quiet=True) == 0
+    capsys.readouterr()
+    assert run_batch_command([tmp_path / "two"], cache_dir=cache, quiet=True,
+                             out_dir=tmp_path / "out", output_format="json") == 0
+    (result,) = json.loads(capsys.readouterr().out)["results"]
+    assert result["cached"] is True
+    report = json.loads((tmp_path / "out" / "two.json").read_text())
+    assert report["mechanism"]["file"] == str(tmp_path / "two" / "two.yaml")

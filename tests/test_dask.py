@@ -274,10 +274,11 @@ def test_a_running_cluster_gives_the_local_results_and_reports_what_fails(
     not_a_folder.write_text("")         # be written there
     r = mmode("batch", folder / PAPER[0], "--scheduler", scheduler, "--retries", "1",
               "--no-cache", "--out", not_a_folder / "reports", "--format", "json", "--quiet")
-    assert r.returncode == 1, r.stderr
+    assert r.returncode == 2, r.stderr  # bad input, as on the local route
     (result,) = json.loads(r.stdout)["results"]
-    assert result["status"] == "internal-error"
-    assert result["message"].startswith("its Dask task failed, 2 times: NotADirectoryError: ")
+    assert result["status"] == "bad-input"
+    assert result["message"].startswith("cannot write ")
+    assert result["message"].endswith(" on the Dask worker: Not a directory")
 
     # mmode stopped: the workers live on, this batch's analyses do not
     proc = start_mmode("batch", SLOW, "--scheduler", scheduler, "--no-cache", "--timeout", "60",

@@ -297,9 +297,7 @@ def test_check_passes_on_the_mounted_mechanisms_and_writes_junit(image, tmp_path
     os.chown(out, UID, UID)
     with container(image) as box:
         exists = run_in(box, "mmode", "check", "--help")
-        if exists.returncode != 0:
-            pytest.skip(f"`mmode check --help` exits {exists.returncode} in the image: this "
-                        "checkout has no `check` command yet (analyze ran above)")
+        assert exists.returncode == 0, exists.stderr
         result = run_in(box, "mmode", "check", "/data", "--junit", "/out/junit.xml",
                         volumes=[(ROOT / "mechanisms", "/data:ro"), (out, "/out")])
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]

@@ -93,6 +93,7 @@ def test_reader_on_hostile_specs(label, tmp_path):
     assert check_read(path, data) == expected, f"spec: {shown(data)}"
 
 
+@pytest.mark.slow
 @settings(max_examples=1000, **FUZZ)
 @given(rng=st.randoms(use_true_random=False))
 def test_reader_on_fuzzed_specs(rng, tmp_path_factory):
@@ -153,6 +154,7 @@ def test_free_text_reaches_no_report_raw(output_format, tmp_path):
 
 
 @pytest.mark.singular
+@pytest.mark.slow
 @settings(max_examples=E2E_EXAMPLES, **FUZZ)
 @given(rng=st.randoms(use_true_random=False))
 def test_analyze_on_fuzzed_specs(rng, tmp_path_factory):

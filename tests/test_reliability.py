@@ -265,18 +265,80 @@ def test_a_variable_named_a_is_never_mistaken_for_the_field_generator(tmp_path):
 
 @pytest.mark.singular
 def test_ctrl_c_at_any_moment_exits_130_with_one_line():
-    # while Python imports click, during the analysis, or after the report: never a
-    # traceback, click's 'Aborted!' (exit 1) or a bare death by SIGINT
-    for delay in (0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8):
+    # from the moment mmode's own code runs (its first Singular starts: the interpreter's
+    # start and runpy's imports before that are Python's): while the rest of mmode
+    # imports, during the analysis, or after the report: never a traceback, click's
+    # 'Aborted!' (exit 1) or a bare death by SIGINT
+    for delay in (0.0, 0.05, 0.15, 0.3, 0.5):
         proc = _start_mmode(FOUR_BAR, "--format", "json")
+        _wait_for(lambda: singulars_of(proc.pid) or proc.poll() is not None, 30)
         time.sleep(delay)
         proc.send_signal(signal.SIGINT)
         out, err = proc.communicate(timeout=30)
-        if "init_import_site" in err:
-            continue  # the interpreter's own start, before any code of mmode runs
         assert proc.returncode in (0, 130), (delay, proc.returncode, err)
         assert "Traceback" not in err and "Aborted" not in err, (delay, err)
         if proc.returncode == 130:
             assert err.endswith("mmode: interrupted\n"), (delay, err)
         time.sleep(0.5)
         assert singulars_of(proc.pid) == []
+
+
+@pytest.mark.singular
+def test_a_certificate_cut_off_says_so(monkeypatch):
+    import io
+    import json
+    from mmode import analysis
+    monkeypatch.setattr(analysis, "REAL_POINTS_SECONDS", 0.001)
+    out = io.StringIO()
+    status = run_analyze(FIXTURES / "four-bar-with-a-ground-pivot-far-away.yaml",
+                         output_format="json", out=out)
+    report = json.loads(out.getvalue())
+    assert status == 0 and report["status"] == "ok"  # an extra: the report stands
+    assert report["modes"][0]["real_points"] is None
+    assert report["not_computed"] == [
+        "whether V1 has real points (the real-points certificate did not finish within "
+        "0.001 s)"]
+
+
+def test_the_cpu_limit_holds_where_the_memory_limit_cannot_be_set():
+    # under `ulimit -v` (CI runners, clusters) the address-space limit is refused; the
+    # CPU-time backstop must still be set
+    code = ("import subprocess; from mmode import processes; "
+            "p = processes.start(['sleep', '30'], memory_limit=1 << 40, cpu_seconds=5, "
+            "stdout=subprocess.DEVNULL); "
+            "print(open(f'/proc/{p.pid}/limits').read()); processes.kill_all()")
+    r = subprocess.run(["bash", "-c", f'ulimit -v 4000000; exec "{sys.executable}" -c "{code}"'],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    cpu = next(line for line in r.stdout.splitlines() if line.startswith("Max cpu time"))
+    assert cpu.split()[3:5] == ["15", "20"]  # 5 s + 10 s of slack, hard 5 s more
+    memory = next(line for line in r.stdout.splitlines() if line.startswith("Max address"))
+    assert memory.split()[3] == str(4000000 * 1024)  # clamped to what mmode was given
+
+
+def test_a_singular_killed_by_sigkill_hints_at_memory(tmp_path, capsys):
+    fake = tmp_path / "Singular"
+    fake.write_text("#!/bin/sh\nkill -KILL $$\n")
+    fake.chmod(0o755)
+    assert run_analyze(FOUR_BAR, singular_path=str(fake)) == 3
+    err = capsys.readouterr().err
+    assert "killed by SIGKILL (by the kernel's out-of-memory killer, if the machine or its " \
+           "container ran out of memory; see --memory-limit)" in err
+
+
+def test_bad_keep_scripts_is_said_before_a_missing_singular(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.delenv("MMODE_SINGULAR", raising=False)
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    assert run_analyze(FOUR_BAR, keep_scripts=blocker / "sub") == 2
+
+
+@pytest.mark.singular
+def test_a_reader_that_goes_away_is_no_error():
+    proc = subprocess.Popen([sys.executable, "-m", "mmode", "analyze", str(FOUR_BAR)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()  # `mmode analyze ... | head -c 0`
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 141  # 128 + SIGPIPE, as for any filter
+    assert err == ""
