@@ -20,13 +20,13 @@ from fractions import Fraction
 from pathlib import Path
 
 from . import __version__
+from . import local
 from . import numberfield as nf
 from .errors import MmodeError, SingularFailed, SingularTimeout, SpecError
 from .polynomials import ExprError, Poly, format_poly, parse_ideal, to_singular
 from .render import render_script
-from .results import (Component, Field, IntersectionMultiplicity, Mode, Report,
-                      SingularPoint, SingularSetPart, TangentCone)
-from .singular import RunResult, Singular, cpu_count, run_first, run_singular, version_text
+from .results import Component, Field, Mode, Report, SingularPoint, SingularSetPart
+from .singular import RunResult, Singular, run_first, run_singular, version_text
 from .spec import Mechanism
 
 PORTFOLIO = ("minAssChar", "minAssGTZ")  # raced by --decomposition auto (with minAssSplit)
@@ -450,67 +450,26 @@ def _num(z) -> str:
     return f"{z.real:.12g}{'+' if z.imag >= 0 else '-'}{abs(z.imag):.12g}i"
 
 
-def analyse_points(a: Analysis) -> Analysis:
-    """At each orbit (once for all its conjugates): modes through it, multiplicities,
-    tangent cone and its components, intersection multiplicities of pairs of modes."""
-    n = len(a.names)
-    count = len(a.modes)
-    pairs = [(i, j) for i in range(1, count + 1) for j in range(i + 1, count + 1)]
-    rng = random.Random(20161)
-    contexts = []
-    for orbit in a.orbits:
-        reductions = {}
-        for i, j in pairs:
-            d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
-            reductions[(i, j)] = [[[rng.randint(-9, 9) or 1 for _ in range(n)]
-                                   for _ in range(d)] for _ in range(3)]
-        degree = len(orbit.minpoly) - 1
-        route = a.options.multiplicity
-        # Over a number field the exact delta-adic basis can take minutes (Q(sqrt 3),
-        # the slider-crank): auto defers it, to run it modulo two primes, then exactly;
-        # --multiplicity modular does that everywhere.
-        contexts.append(_point_context(
-            a, orbit, reductions, force=route in ("delta-adic", "modular"),
-            defer=route == "modular" or (route == "auto" and degree > 1)))
-    # Orbits are independent: one Singular process per core, each taking its share of
-    # the orbits in turn (a process start and library load cost about 40 ms each).
-    workers = min(len(contexts), cpu_count())  # 0 when there are no points: no run
-    batches = [list(range(b, len(contexts), workers)) for b in range(workers)]
-    failure = None
-    retry: list[list[int]] = []
-    for batch, values, error in _run_point_batches(a, pairs, contexts, batches):
-        failure = failure or error
-        unfinished = _read_batch(a, pairs, batch, values)
-        if isinstance(error, SingularTimeout) and len(unfinished) > 1:
-            # The first hit the limit; the others never started: each gets a run of
-            # its own rather than sharing that point's fate.
-            retry += [[k] for k in unfinished[1:]]
-            unfinished = unfinished[:1]
-        _not_computed_at(a, unfinished)
-    for batch, values, error in _run_point_batches(a, pairs, contexts, retry):
-        _not_computed_at(a, _read_batch(a, pairs, batch, values))
-    if failure:
-        deferred = [p.id for o in a.orbits if o.points
-                    for im in o.points[0].intersection_multiplicities if im.method == "deferred"
-                    for p in o.points]
-        if deferred:
-            a.not_computed.append("the intersection multiplicities left to the modular "
-                                  "route at " + ", ".join(dict.fromkeys(deferred)))
-        raise failure
-    for orbit in a.orbits:
-        _deferred_delta_adic(a, orbit)
-    return a
-
-
-def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[list[int]]):
+def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[list[int]],
+                       forms: list[dict] | None = None):
     """Run each batch of points (indices into a.orbits) in a Singular process of its own,
-    concurrently; yield (batch, values printed, the error or None) in order."""
+    concurrently, each raced by the other formulations once it has had a slice of time
+    (local.race); yield (batch, values printed, the error or None, the formulation)
+    in order."""
+    forms = forms or [None]
     jobs = []
     for b, batch in enumerate(batches, start=1):
         label = ("point" + "+".join(str(k + 1) for k in batch) if len(batch) <= 4
                  else f"points-batch{b}")
         step = a.next_step(label)
-        jobs.append((batch, step, _local_script(a, step, pairs, [contexts[k] for k in batch])))
+        runs = []
+        for place, form in enumerate(forms):
+            name = step if place == 0 else f"{step}-{form['label']}"
+            points = [dict(contexts[k], formulation=form) if form else contexts[k]
+                      for k in batch]
+            runs.append((name, lambda name=name, points=points:
+                         _local_script(a, name, pairs, points)))
+        jobs.append((batch, runs))
     if not jobs:
         return
 
@@ -519,343 +478,50 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
     # killed, not left running on their own.
     cancel = threading.Event()
 
-    def run(k, step, script):
+    def run(k, runs):
         try:
-            outcomes[k] = run_singular(a.options.singular, script, step=step,
-                                       timeout=a.options.timeout, keep_dir=a.options.keep_dir,
-                                       cancel=cancel)
+            outcomes[k] = local.race(run_singular, a.options.singular, runs,
+                                     timeout=a.options.timeout, keep_dir=a.options.keep_dir,
+                                     stop=cancel)
         except BaseException as e:  # noqa: BLE001 - handed to the caller below
-            outcomes[k] = e
+            outcomes[k] = (0, e)
 
     # Plain threads (concurrent.futures would cost ~10 ms of imports on every run).
-    threads = [threading.Thread(target=run, args=(k, step, script), daemon=True)
-               for k, (_, step, script) in enumerate(jobs)]
+    threads = [threading.Thread(target=run, args=(k, runs), daemon=True)
+               for k, (_, runs) in enumerate(jobs)]
     started = []
     try:
         for t in threads:
             t.start()
             started.append(t)
-        for k, (batch, _, _) in enumerate(jobs):
+        for k, (batch, _) in enumerate(jobs):
             threads[k].join()
-            outcome = outcomes[k]
+            place, outcome = outcomes[k]
+            form = forms[place]
             if isinstance(outcome, SingularTimeout):  # keep the points that finished
                 a.timings[outcome.step] = outcome.seconds
                 a.note_values(outcome.values)
-                yield batch, outcome.values, outcome
+                yield batch, outcome.values, outcome, form
             elif isinstance(outcome, MmodeError):
-                yield batch, {}, outcome
+                yield batch, {}, outcome, form
             elif isinstance(outcome, BaseException):
                 raise outcome
             else:
-                yield batch, a.record(outcome), None
+                yield batch, a.record(outcome), None, form
     finally:
         cancel.set()
         for t in started:
             t.join()
 
 
-def _read_batch(a: Analysis, pairs, batch: list[int], values: dict) -> list[int]:
-    """Read the points of a batch that finished; return the others, in order."""
-    unfinished = []
-    for place, k in enumerate(batch, start=1):
-        v = _point_values(values, place)
-        if v.get("point.done") == "1":
-            _read_local(a, a.orbits[k], v, pairs)
-        else:
-            unfinished.append(k)
-    return unfinished
-
-
-def _not_computed_at(a: Analysis, orbit_indices: list[int]) -> None:
-    for k in orbit_indices:
-        a.not_computed.append("the local analysis (modes, tangent cone, multiplicities) at "
-                              + ", ".join(p.id for p in a.orbits[k].points))
-
-
-def _point_context(a: Analysis, orbit: Orbit, reductions, *, force: bool,
-                   modular: list = (), defer: bool = False, pairs_only: bool = False) -> dict:
-    """What local.sing.j2 needs of one point (see render.py)."""
-    degree = len(orbit.minpoly) - 1
-    return {"minpoly": to_singular(_poly_in_a(orbit.minpoly), ["a"]) if degree > 1 else None,
-            "coordinates": [to_singular(_poly_in_a(g), ["a"]) for g in orbit.coordinates],
-            "reductions": reductions, "force_delta_adic": force, "modular": list(modular),
-            "defer_delta_adic": defer, "pairs_only": pairs_only}
-
-
 def _local_script(a: Analysis, step: str, pairs, points: list[dict]) -> str:
+    """local.sing.j2 for these points, all in the first point's formulation."""
     return a.script(
         "local.sing.j2", step, radical=_ideal_text(a, a.radical),
         modes=[_ideal_text(a, m) for m in a.mode_ideals],
-        mode_dims=[m.dimension for m in a.modes], pairs=pairs, points=points)
-
-
-def _point_values(values: dict, place: int) -> dict:
-    """The results of the place-th point of a local.sing.j2 run (printed as p<place>.*)."""
-    prefix = f"p{place}."
-    return {key[len(prefix):]: value for key, value in values.items()
-            if key.startswith(prefix)}
-
-
-def _modular_data(a: Analysis, orbit: Orbit) -> list[dict]:
-    """Two primes where the orbit's minimal polynomial has a simple root r, and the
-    point's coordinates g_i(r) mod p; primes dividing a denominator are skipped."""
-    # Singular prints integral generators: a denominator of the ideal over Q shows up as
-    # a coefficient, so primes dividing any coefficient are skipped (not only denominators).
-    denominators = {abs(x) for m in a.mode_ideals for p in m for c in p.terms.values()
-                    for x in (c.numerator, c.denominator) if x}
-    denominators |= {abs(x) for g in orbit.coordinates for c in g
-                     for x in (Fraction(c).numerator, Fraction(c).denominator) if x}
-    return [{"prime": p, "coordinates": [str(nf.value_mod(g, r, p)) for g in orbit.coordinates]}
-            for p, r in nf.modular_primes(orbit.minpoly, denominators)]
-
-
-def _deferred_delta_adic(a: Analysis, orbit: Orbit) -> None:
-    """The pairs at a point over a number field that need the delta-adic basis: first
-    modulo two primes where the minimal polynomial has a root, then the exact basis
-    over the field in a bounded run of its own, which confirms or corrects."""
-    results = orbit.points[0].intersection_multiplicities if orbit.points else []
-    todo = [im for im in results if im.method == "deferred"]
-    if not todo:
-        return
-    pairs = [tuple(im.modes) for im in todo]
-    index = a.orbits.index(orbit) + 1
-
-    def delta_adic_run(label: str, modular: list, timeout: float) -> dict:
-        step = a.next_step(f"{label}{index}")
-        # The point's tangent cone is known already: only the pairs are computed.
-        point = _point_context(a, orbit, {pair: [] for pair in pairs}, force=True,
-                               modular=modular, pairs_only=True)
-        script = _local_script(a, step, pairs, [point])
-        return _point_values(a.record(run_singular(a.options.singular, script, step=step,
-                                                   timeout=timeout,
-                                                   keep_dir=a.options.keep_dir)), 1)
-
-    try:
-        v = delta_adic_run("modular", _modular_data(a, orbit), a.options.timeout)
-    except SingularTimeout:
-        for im in todo:
-            im.method = "not computed: the delta-adic basis modulo primes hit the time limit"
-        raise
-    except SingularFailed as e:
-        for im in todo:
-            im.method = f"not computed: the delta-adic basis modulo primes failed ({e.message()})"
-        return
-    for k, im in enumerate(todo):
-        todo[k] = _intersection(a, v, f"pair.{im.modes[0]}.{im.modes[1]}", *im.modes)
-        results[results.index(im)] = todo[k]
-    bound = min(a.options.timeout, CONFIRM_SECONDS)
-    try:
-        v = delta_adic_run("exact", [], bound)
-    except SingularTimeout as e:
-        a.timings[e.step] = e.seconds
-        for im in todo:
-            im.method += (f"; the exact confirmation over the point's field did not finish "
-                          f"in {bound:.0f} s")
-        return
-    except SingularFailed as e:  # an extra: the modular value stands, unconfirmed
-        for im in todo:
-            im.method += f"; the exact confirmation over the point's field failed ({e.message()})"
-        return
-    primes = " and ".join(map(str, todo[0].modular_primes))
-    for im in todo:
-        try:
-            exact = _intersection(a, v, f"pair.{im.modes[0]}.{im.modes[1]}", *im.modes)
-        except SingularFailed as e:
-            im.method += f"; the exact confirmation over the point's field failed ({e.message()})"
-            continue
-        if exact.value is not None and exact.value == im.value:
-            found = f"modulo {primes}" if primes else "by Rees' theorem"
-            im.method = (exact.method + f" (exact, over the point's field), confirming the "
-                         f"value found {found}")
-            im.confirmed = True
-        else:
-            im.method = (exact.method + f" (exact) gives {exact.value}, against {im.value} "
-                         f"modulo {primes}: the exact value is reported")
-            im.value, im.confirmed = exact.value, False
-        # The exact basis gives the polynomial too: report that one, not the modular one.
-        im.hilbert_samuel_polynomial = exact.hilbert_samuel_polynomial
-        im.hilbert_samuel_note = exact.hilbert_samuel_note
-        if im.value is not None:
-            im.tangential = not im.cones_meet_only_at_origin
-
-
-def _read_local(a: Analysis, orbit: Orbit, v: dict, pairs) -> None:
-    extra = ("a",)
-    through = [m.id for m in a.modes if v.get(f"mode.{m.id}.through") == "1"]
-    mults = {m: _int(v, f"mode.{m}.multiplicity") for m in through}
-    components = []
-    for k in range(1, _int(v, "cone.count", 0) + 1):
-        components.append(Component(
-            a.show(a.parse(v[f"cone.{k}.gens"], extra), extra), _int(v, f"cone.{k}.dim"),
-            _int(v, f"cone.{k}.multiplicity"), v[f"cone.{k}.embedded"] == "1",
-            _int(v, f"cone.{k}.degree")))
-    components.sort(key=lambda c: (c.embedded, -c.dimension, c.generators))
-    cone = TangentCone(a.show(a.parse(v["cone.gens"], extra), extra), _int(v, "cone.dim"),
-                       components)
-    results = []
-    for i, j in pairs:
-        key = f"pair.{i}.{j}"
-        if f"{key}.rees_bound" not in v:
-            continue
-        results.append(_intersection(a, v, key, i, j))
-    for m in through:  # a real point where the mode is smooth: a real motion
-        if mults[m] == 1 and any(p.real for p in orbit.points):
-            a.modes[m - 1].real_motion = True
-    for point in orbit.points:
-        point.modes = through
-        point.multiplicity = _int(v, "point.multiplicity")
-        point.mode_multiplicities = {str(m): e for m, e in mults.items()}
-        point.tangent_cone = cone
-        point.intersection_multiplicities = results
-
-
-def _intersection(a: Analysis, v, key, i, j) -> IntersectionMultiplicity:
-    rees = _int(v, f"{key}.rees_bound")
-    only_origin = v[f"{key}.cones_meet_only_at_origin"] == "1"
-    length = _int(v, f"{key}.intersection_length")
-    method = v.get(f"{key}.method", "none")
-    value = _int(v, f"{key}.value", -1)
-    value = None if value < 0 else value
-    result = IntersectionMultiplicity(modes=[i, j], value=None, tangential=None, method="",
-                                      rees_bound=rees, cones_meet_only_at_origin=only_origin,
-                                      intersection_length=length)
-    if length < 0:
-        result.method = "not computed: the modes do not meet in an isolated point here"
-        return result
-    if method == "minimal-reduction":
-        r = _int(v, f"{key}.reduction_number")
-        why = _cohen_macaulay_reason(v, i, j)
-        if r == 0:
-            result.method = (f"parameter ideal: {why} and delta is generated by dim V{i} + "
-                             f"dim V{j} elements J (length(O/J) = length(O/delta)), so "
-                             f"e(delta) = length(O/delta)")
-        else:
-            result.method = (f"minimal reduction of the diagonal ideal ({why}; reduction "
-                             f"verified, delta^{r + 1} = J*delta^{r}); e(delta) = length(O/J)")
-        result.minimal_reduction = [s.strip() for s in v[f"{key}.minimal_reduction"].split(",")]
-        if r <= 1:
-            d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
-            result.hilbert_samuel_polynomial = _hilbert_samuel(value, value - length, d)
-            result.hilbert_samuel_note = (
-                "H(n) = dim O/delta^n for all n >= 1; exact since delta^2 = J*delta "
-                "(Huneke, Ooishi: e1 = e0 - length(O/delta))" if r else
-                "H(n) = dim O/delta^n for all n >= 1; exact since delta is generated by a "
-                "regular sequence")
-    elif method == "deferred":
-        result.method = "deferred"
-        return result
-    elif method == "delta-adic-modular":
-        primes = [int(q) for q in v[f"{key}.primes"].split(",") if q]
-        unlucky = [q for q in primes
-                   if _int(v, f"{key}.mod.{q}.intersection_length", -2) != length]
-        primes = [q for q in primes if q not in unlucky]
-        values = {q: _int(v, f"{key}.mod.{q}.value") for q in primes}
-        d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
-        polys = {}
-        for q in primes:
-            numerators = [[int(c) for c in v[f"{key}.mod.{q}.hilb.{b}"].split(",")][:-1]
-                          for b in range(1, _int(v, f"{key}.mod.{q}.hilb.count") + 1)]
-            polys[q] = _hilbert_samuel_from_series(numerators, len(a.names))
-        result.modular_primes = primes
-        if len(primes) >= 2 and len(set(values.values())) == 1 and \
-                all(len(c) - 1 == d for c in polys.values()) and \
-                len({tuple(c) for c in polys.values()}) == 1:
-            value = values[primes[0]]
-            result.hilbert_samuel_polynomial = _poly_in_n(polys[primes[0]])
-            result.hilbert_samuel_note = "H(n) = dim O/delta^n for all large n (modular)"
-            result.method = (f"one standard basis of the doubled ideal in a delta-adic local "
-                             f"ordering, modulo the primes {' and '.join(map(str, primes))} "
-                             f"(where the minimal polynomial has a root); both agree, which "
-                             f"is strong evidence, not a proof")
-        else:
-            value = None
-            result.method = ("delta-adic standard bases modulo primes disagree or are "
-                             "unlucky: " + ", ".join(f"{values[q]} mod {q}" for q in primes)
-                             + "".join(f", {q} unlucky (another length of O/delta)"
-                                       for q in unlucky))
-        if value is not None and only_origin and value != rees:
-            value = None  # an unlucky pair of primes; Rees' equality decides
-            result.hilbert_samuel_polynomial = result.hilbert_samuel_note = None
-    elif method == "delta-adic-standard-basis":
-        result.method = ("one standard basis of the doubled ideal in a delta-adic local "
-                         "ordering; e(delta) from its leading ideal")
-        numerators = [[int(c) for c in v[f"{key}.hilb.{b}"].split(",")][:-1]
-                      for b in range(1, _int(v, f"{key}.hilb.count") + 1)]
-        coeffs = _hilbert_samuel_from_series(numerators, len(a.names))
-        d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
-        if len(coeffs) - 1 != d or coeffs[-1] * _factorial(d) != value:
-            raise SingularFailed("intersection", f"modes {i}, {j}: the Hilbert-Samuel "
-                                 f"polynomial {_poly_in_n(coeffs)} disagrees with e = {value}")
-        result.hilbert_samuel_polynomial = _poly_in_n(coeffs)
-        result.hilbert_samuel_note = "H(n) = dim O/delta^n for all large n"
-    else:
-        result.method = "none of the tried minimal reductions could be verified"
-    if value is None and only_origin:
-        value = rees
-        result.method = "Rees: the tangent cones meet only at the origin, so i = e1*e2"
-    if value is not None and only_origin and value != rees:
-        raise SingularFailed("intersection", f"modes {i}, {j}: e(delta) = {value} contradicts "
-                             f"Rees' theorem (e1*e2 = {rees} with transversal cones)")
-    result.value = value
-    if value is not None:
-        result.tangential = not only_origin
-    return result
-
-
-def _cohen_macaulay_reason(v, i: int, j: int) -> str:
-    smooth = [v.get(f"mode.{m}.multiplicity") == "1" for m in (i, j)]
-    if all(smooth):
-        return "both modes are smooth at the point (a Cohen-Macaulay local ring)"
-    return ("both modes are smooth or curves at the point (reduced curves are Cohen-"
-            "Macaulay, so is the product)")
-
-
-def _binomial_in_n(shift: int, k: int) -> list[Fraction]:
-    """C(n + shift, k) as coefficients of a polynomial in n, lowest degree first."""
-    poly = [Fraction(1)]
-    for t in range(k):
-        poly = [Fraction(0)] + poly  # times n ...
-        for idx in range(len(poly) - 1):
-            poly[idx] += (shift - t) * poly[idx + 1]  # ... plus (shift - t) times the old
-    return [c / _factorial(k) for c in poly]
-
-
-def _poly_in_n(coeffs) -> str:
-    return format_poly(Poly(1, {(k,): c for k, c in enumerate(coeffs) if c}), ["n"])
-
-
-def _hilbert_samuel(e0: int, e1: int, d: int) -> str:
-    """e0*C(n+d-1, d) - e1*C(n+d-2, d-1) expanded in n."""
-    coeffs = [Fraction(0)] * (d + 1)
-    for idx, c in enumerate(_binomial_in_n(d - 1, d)):
-        coeffs[idx] += e0 * c
-    for idx, c in enumerate(_binomial_in_n(d - 2, d - 1)):
-        coeffs[idx] -= e1 * c
-    return _poly_in_n(coeffs)
-
-
-def _hilbert_samuel_from_series(numerators: list[list[int]], nu: int) -> list[Fraction]:
-    """H(n) = sum_{j<n} h_j where sum_j h_j t^j = S(t)/(1-t)^nu, S the sum of the
-    first Hilbert series numerators: for large n, H(n) = sum_i s_i C(n - i + nu - 1, nu)."""
-    s: list[int] = []
-    for q in numerators:
-        s += [0] * (len(q) - len(s))
-        for i, c in enumerate(q):
-            s[i] += c
-    coeffs = [Fraction(0)] * (nu + 1)
-    for i, si in enumerate(s):
-        for idx, c in enumerate(_binomial_in_n(nu - 1 - i, nu)):
-            coeffs[idx] += si * c
-    while len(coeffs) > 1 and coeffs[-1] == 0:
-        coeffs.pop()
-    return coeffs
-
-
-def _factorial(k: int) -> int:
-    out = 1
-    for t in range(2, k + 1):
-        out *= t
-    return out
+        mode_dims=[m.dimension for m in a.modes], pairs=pairs, points=points,
+        equations=_ideal_text(a, a.mechanism.equations),
+        input_radical=bool(a.ideal.get("radical")), form=points[0]["formulation"])
 
 
 def certify_real_motions(a: Analysis) -> Analysis:
@@ -961,6 +627,10 @@ STAGE_NAMES = {
     "certify_real_motions": "real motions",
     "certify_real_points": "real points of the remaining modes",
 }
+analyse_points = local.analyse_points
+# The Hilbert-Samuel helpers, where their tests import them from.
+_hilbert_samuel, _hilbert_samuel_from_series = (local._hilbert_samuel,
+                                                local._hilbert_samuel_from_series)
 STAGES = (decompose, find_points, analyse_points, certify_real_motions,
           certify_real_points)
 

@@ -16,14 +16,23 @@ names, integers).  The context each script template expects:
 ``realpoints.sing.j2``
     names, modes: list[{prime, singular: list[list[str]], centre: list[str]}],
     candidates
-``local.sing.j2`` (results of the k-th point printed as ``p<k>.*``)
-    names, modes: list[list[str]], mode_dims: list[int], radical: list[str],
-    pairs: list[tuple[int, int]], points: list of, for each point:
+``local.sing.j2`` (includes ``_localgens.sing.j2``; results of the k-th point printed
+as ``p<k>.*``)
+    names, modes: list[list[str]] (reduced Groebner bases), mode_dims: list[int],
+    radical: list[str], equations: list[str] (the input equations), input_radical: bool
+    (they generate the radical), pairs: list[tuple[int, int]], form: the formulation
+    of the local steps, {names: list[str] (the local rings' variables, in order),
+    indices: list[int] (their places in names), kept: list[bool] (per variable),
+    substituted: list[int] (places of the variables given as functions of the others),
+    images: list[str] (each variable's image under that substitution), simple: bool
+    (few generators, else the Groebner bases), label, route, place} (see
+    ``local.formulations``), points: list of, for each point:
     {minpoly: str | None (in the parameter ``a``), coordinates: list[str],
-    reductions: dict[(i, j), list[list[list[int]]]], force_delta_adic: bool,
-    defer_delta_adic: bool (leave it to a later run), modular: list[{prime: int,
-    coordinates: list[str]}] (the delta-adic route modulo these primes instead of over
-    the point's field), pairs_only: bool (skip the point's own tangent cone)}
+    reductions: dict[(i, j), list[list[list[int]]]] (coefficients per variable of
+    names), force_delta_adic: bool, defer_delta_adic: bool (leave it to a later run),
+    modular: list[{prime: int, coordinates: list[str]}] (the delta-adic route modulo
+    these primes instead of over the point's field), pairs_only: bool (skip the point's
+    own tangent cone), formulation (the same for every point of a run)}
 Every template also gets step: str and mmode_version: str (``_base.sing.j2``).
 """
 

@@ -1,0 +1,560 @@
+"""The local analysis at the singular points: the pipeline's analyse_points stage.
+
+At each Galois orbit of points (once for all its conjugates): the modes through it,
+multiplicities, the tangent cone and its components, and the intersection
+multiplicity of every pair of modes (Piipponen et al., Def. 2.4).
+
+Every local step starts from the simplest generators there are (issue 11): the
+variables the equations give as functions of the others are substituted first,
+then the input equations stand for V where they generate the radical, and a few
+generators for each mode.  No formulation is trusted to finish: if a run has not
+finished after a slice of time, the same points start again in another
+formulation (another variable order, then the reduced Groebner bases in all
+variables), and the first run to finish is taken; the report names it.
+"""
+
+from __future__ import annotations
+
+import random
+import threading
+import time
+from fractions import Fraction
+from typing import TYPE_CHECKING
+
+from . import analysis as pipeline  # a cycle: only its functions are used, at run time
+from . import numberfield as nf
+from .errors import SingularFailed, SingularTimeout
+from .polynomials import Poly, format_poly, to_singular
+from .results import Component, IntersectionMultiplicity, TangentCone
+from .singular import RunResult, cpu_count
+
+if TYPE_CHECKING:
+    from .analysis import Analysis, Orbit
+
+SLICE_SECONDS = 2.0  # a formulation's head start before the next one joins the race
+
+
+def substitution(equations: list[Poly], n: int) -> dict[int, Poly]:
+    """Variables the equations give as polynomials in the others, as Singular's
+    elimpart finds them: an equation c*v + h, c a constant, h free of v, gives
+    v = -h/c, substituted into the rest; repeated while one is left.  Of the
+    choices, the one that leaves the fewest terms (x = c1 + c2 rather than
+    c1 = x - c2 when x enters a quartic).  Returns {v: its polynomial in the
+    variables that are kept}."""
+    eqs = [p for p in equations if not p.is_zero()]
+    found: dict[int, Poly] = {}
+    while True:
+        best = None
+        for index, p in enumerate(eqs):
+            for v in sorted(p.variables_used()):
+                unit = tuple(int(k == v) for k in range(n))
+                c = p.terms.get(unit)
+                if not c or any(e[v] and e != unit for e in p.terms):
+                    continue
+                image = Poly(n, {e: -x / c for e, x in p.terms.items() if e != unit})
+                rest = [_substitute(q, v, image) for k, q in enumerate(eqs) if k != index]
+                cost = (sum(len(q.terms) for q in rest), -v)
+                if best is None or cost < best[0]:
+                    best = (cost, v, image, rest)
+        if best is None:
+            return found
+        _, v, image, rest = best
+        found = {k: _substitute(g, v, image) for k, g in found.items()}
+        found[v] = image
+        eqs = [q for q in rest if not q.is_zero()]
+
+
+def _substitute(p: Poly, v: int, image: Poly) -> Poly:
+    out = Poly(p.nvars)
+    powers = {0: Poly.const(p.nvars, 1)}
+    for e, c in p.terms.items():
+        if e[v] not in powers:
+            powers[e[v]] = image ** e[v]
+        rest = Poly(p.nvars, {tuple(0 if k == v else x for k, x in enumerate(e)): c})
+        out = out + rest * powers[e[v]]
+    return out
+
+
+def formulations(a: Analysis) -> list[dict]:
+    """The formulations of the local steps, in the order they join the race (each
+    as local.sing.j2 reads it, see render.py, with a ``label`` and ``route`` text)."""
+    names, n = a.names, len(a.names)
+    subs = substitution(a.mechanism.equations, n)
+    kept = [k for k in range(n) if k not in subs]
+    shown = a.mechanism.variables
+    if subs and kept:
+        where = (f"in {', '.join(shown[k] for k in kept)} after substituting "
+                 + ", ".join(f"{shown[k]} = {format_poly(subs[k], shown)}" for k in sorted(subs)))
+        images = [to_singular(subs[k], names) if k in subs else names[k] for k in range(n)]
+    else:
+        kept, subs, where, images = list(range(n)), {}, "in all variables", list(names)
+    radical = "the input equations" if a.ideal.get("radical") else "few generators of the radical"
+    simple = f"{radical} and few generators of each mode, {where}"
+
+    def form(label, order, route, simplify=True, substituted=True):
+        use = order if substituted else list(range(n))
+        return {"label": label, "route": route, "names": [names[k] for k in use],
+                "indices": use, "kept": [k in use for k in range(n)],
+                "substituted": sorted(subs) if substituted else [],
+                "images": images if substituted else list(names), "simple": simplify}
+
+    forms = [form("simple", kept, simple),
+             form("reversed", kept[::-1], simple + ", in the reverse variable order"),
+             form("groebner", None, "the reduced Groebner bases of the radical and the "
+                  "modes in all variables", simplify=False, substituted=False)]
+    for place, f in enumerate(forms):
+        f["place"] = place
+    return forms
+
+
+def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading.Event):
+    """Run [(step, script thunk)] for the same points: the first at once, each next
+    one after another slice while none has finished, all within the first's time
+    limit.  Returns (index, RunResult) of the first to finish; a time limit ends
+    the race (all runs share it): (index, that SingularTimeout, with what it
+    printed); a failing run lets the next one start at once, and if all fail,
+    (0, the first one's error).  ``stop`` (set by the caller when
+    it is done or gone) kills every run still going."""
+    inner = threading.Event()
+    threading.Thread(target=lambda: (stop.wait(), inner.set()), daemon=True).start()
+    done = threading.Condition()
+    outcomes: dict[int, object] = {}
+    threads: list[threading.Thread] = []
+    start = time.monotonic()
+
+    def work(k, step, thunk, bound):
+        try:
+            result = run(singular, thunk(), step=step, timeout=bound, keep_dir=keep_dir,
+                         cancel=inner)
+        except BaseException as e:  # noqa: BLE001 - handed to the caller below
+            result = e
+        with done:
+            outcomes[k] = result
+            done.notify_all()
+
+    def launch():
+        k = len(threads)
+        step, thunk = runs[k]
+        bound = timeout - (time.monotonic() - start)
+        threads.append(threading.Thread(target=work, args=(k, step, thunk, bound), daemon=True))
+        threads[-1].start()
+
+    try:
+        launch()
+        with done:
+            while True:
+                winner = next((k for k, r in outcomes.items() if isinstance(r, RunResult)), None)
+                timeouts = [k for k, r in outcomes.items() if isinstance(r, SingularTimeout)]
+                all_failed = len(outcomes) == len(threads)
+                if winner is not None or timeouts or (all_failed and len(threads) == len(runs)):
+                    break
+                if len(threads) < len(runs):
+                    due = len(threads) * SLICE_SECONDS - (time.monotonic() - start)
+                    if timeout - (time.monotonic() - start) < 0.5:
+                        runs = runs[:len(threads)]  # no time left to start another
+                    elif all_failed or due <= 0:
+                        launch()
+                    else:
+                        done.wait(due)
+                else:
+                    done.wait()
+        k = winner if winner is not None else min(timeouts or outcomes)
+        return k, outcomes[k]
+    finally:
+        inner.set()
+        for t in threads:
+            t.join()
+
+
+def analyse_points(a: Analysis) -> Analysis:
+    """At each orbit (once for all its conjugates): modes through it, multiplicities,
+    tangent cone and its components, intersection multiplicities of pairs of modes."""
+    n = len(a.names)
+    count = len(a.modes)
+    pairs = [(i, j) for i in range(1, count + 1) for j in range(i + 1, count + 1)]
+    rng = random.Random(20161)
+    contexts = []
+    for orbit in a.orbits:
+        reductions = {}
+        for i, j in pairs:
+            d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
+            reductions[(i, j)] = [[[rng.randint(-9, 9) or 1 for _ in range(n)]
+                                   for _ in range(d)] for _ in range(3)]
+        degree = len(orbit.minpoly) - 1
+        route = a.options.multiplicity
+        # Over a number field the exact delta-adic basis can take minutes (Q(sqrt 3),
+        # the slider-crank): auto defers it, to run it modulo two primes, then exactly;
+        # --multiplicity modular does that everywhere.
+        contexts.append(_point_context(
+            a, orbit, reductions, force=route in ("delta-adic", "modular"),
+            defer=route == "modular" or (route == "auto" and degree > 1)))
+    forms = formulations(a) if contexts else []
+    # Orbits are independent: one Singular process per core, each taking its share of
+    # the orbits in turn (a process start and library load cost about 40 ms each).
+    workers = min(len(contexts), cpu_count())  # 0 when there are no points: no run
+    batches = [list(range(b, len(contexts), workers)) for b in range(workers)]
+    failure = None
+    retry: list[list[int]] = []
+    for batch, values, error, form in pipeline._run_point_batches(a, pairs, contexts, batches,
+                                                                  forms):
+        failure = failure or error
+        unfinished = _read_batch(a, pairs, batch, values, form)
+        if isinstance(error, SingularTimeout) and len(unfinished) > 1:
+            # The first hit the limit; the others never started: each gets a run of
+            # its own rather than sharing that point's fate.
+            retry += [[k] for k in unfinished[1:]]
+            unfinished = unfinished[:1]
+        _not_computed_at(a, unfinished)
+    for batch, values, error, form in pipeline._run_point_batches(a, pairs, contexts, retry,
+                                                                  forms):
+        _not_computed_at(a, _read_batch(a, pairs, batch, values, form))
+    if failure:
+        deferred = [p.id for o in a.orbits if o.points
+                    for im in o.points[0].intersection_multiplicities if im.method == "deferred"
+                    for p in o.points]
+        if deferred:
+            a.not_computed.append("the intersection multiplicities left to the modular "
+                                  "route at " + ", ".join(dict.fromkeys(deferred)))
+        raise failure
+    for orbit in a.orbits:
+        _deferred_delta_adic(a, orbit, forms)
+    return a
+
+
+def _read_batch(a: Analysis, pairs, batch: list[int], values: dict, form) -> list[int]:
+    """Read the points of a batch that finished; return the others, in order."""
+    unfinished = []
+    for place, k in enumerate(batch, start=1):
+        v = _point_values(values, place)
+        if v.get("point.done") == "1":
+            _read_local(a, a.orbits[k], v, pairs, form)
+        else:
+            unfinished.append(k)
+    return unfinished
+
+
+def _not_computed_at(a: Analysis, orbit_indices: list[int]) -> None:
+    for k in orbit_indices:
+        a.not_computed.append("the local analysis (modes, tangent cone, multiplicities) at "
+                              + ", ".join(p.id for p in a.orbits[k].points))
+
+
+def _point_context(a: Analysis, orbit: Orbit, reductions, *, force: bool,
+                   modular: list = (), defer: bool = False, pairs_only: bool = False) -> dict:
+    """What local.sing.j2 needs of one point (see render.py); the formulation is
+    added per run."""
+    degree = len(orbit.minpoly) - 1
+    return {"minpoly": to_singular(pipeline._poly_in_a(orbit.minpoly), ["a"])
+            if degree > 1 else None,
+            "coordinates": [to_singular(pipeline._poly_in_a(g), ["a"])
+                            for g in orbit.coordinates],
+            "reductions": reductions, "force_delta_adic": force, "modular": list(modular),
+            "defer_delta_adic": defer, "pairs_only": pairs_only}
+
+
+def _point_values(values: dict, place: int) -> dict:
+    """The results of the place-th point of a local.sing.j2 run (printed as p<place>.*)."""
+    prefix = f"p{place}."
+    return {key[len(prefix):]: value for key, value in values.items()
+            if key.startswith(prefix)}
+
+
+def _modular_data(a: Analysis, orbit: Orbit) -> list[dict]:
+    """Two primes where the orbit's minimal polynomial has a simple root r, and the
+    point's coordinates g_i(r) mod p; primes dividing a denominator are skipped."""
+    # Singular prints integral generators: a denominator of the ideal over Q shows up as
+    # a coefficient, so primes dividing any coefficient are skipped (not only
+    # denominators); the input equations' too, as the substitution and the modes'
+    # generators modulo p are made from them.
+    polys = [p for m in a.mode_ideals for p in m] + list(a.mechanism.equations)
+    denominators = {abs(x) for p in polys for c in p.terms.values()
+                    for x in (c.numerator, c.denominator) if x}
+    denominators |= {abs(x) for g in orbit.coordinates for c in g
+                     for x in (Fraction(c).numerator, Fraction(c).denominator) if x}
+    return [{"prime": p, "coordinates": [str(nf.value_mod(g, r, p)) for g in orbit.coordinates]}
+            for p, r in nf.modular_primes(orbit.minpoly, denominators)]
+
+
+def _deferred_delta_adic(a: Analysis, orbit: Orbit, forms: list[dict]) -> None:
+    """The pairs at a point over a number field that need the delta-adic basis: first
+    modulo two primes where the minimal polynomial has a root, then the exact basis
+    over the field in a bounded run of its own, which confirms or corrects."""
+    results = orbit.points[0].intersection_multiplicities if orbit.points else []
+    todo = [im for im in results if im.method == "deferred"]
+    if not todo:
+        return
+    pairs = [tuple(im.modes) for im in todo]
+    index = a.orbits.index(orbit) + 1
+
+    def delta_adic_run(label: str, modular: list, timeout: float) -> tuple[dict, dict]:
+        step = a.next_step(f"{label}{index}")
+        # The point's tangent cone is known already: only the pairs are computed.
+        point = _point_context(a, orbit, {pair: [] for pair in pairs}, force=True,
+                               modular=modular, pairs_only=True)
+        runs = [(step if k == 0 else f"{step}-{form['label']}",
+                 lambda form=form, k=k: pipeline._local_script(
+                     a, step if k == 0 else f"{step}-{form['label']}", pairs,
+                     [dict(point, formulation=form)]))
+                for k, form in enumerate(forms)]
+        stop = threading.Event()
+        try:
+            k, outcome = race(pipeline.run_singular, a.options.singular, runs,
+                              timeout=timeout, keep_dir=a.options.keep_dir, stop=stop)
+        finally:
+            stop.set()
+        if isinstance(outcome, BaseException):
+            if isinstance(outcome, SingularTimeout):
+                a.timings[outcome.step] = outcome.seconds
+            raise outcome
+        return _point_values(a.record(outcome), 1), forms[k]
+
+    try:
+        v, form = delta_adic_run("modular", _modular_data(a, orbit), a.options.timeout)
+    except SingularTimeout:
+        for im in todo:
+            im.method = "not computed: the delta-adic basis modulo primes hit the time limit"
+        raise
+    except SingularFailed as e:
+        for im in todo:
+            im.method = f"not computed: the delta-adic basis modulo primes failed ({e.message()})"
+        return
+    for k, im in enumerate(todo):
+        todo[k] = _intersection(a, v, f"pair.{im.modes[0]}.{im.modes[1]}", *im.modes)
+        todo[k].method += _route_note(form)
+        results[results.index(im)] = todo[k]
+    bound = min(a.options.timeout, pipeline.CONFIRM_SECONDS)
+    try:
+        v, form = delta_adic_run("exact", [], bound)
+    except SingularTimeout:
+        for im in todo:
+            im.method += (f"; the exact confirmation over the point's field did not finish "
+                          f"in {bound:.0f} s")
+        return
+    except SingularFailed as e:  # an extra: the modular value stands, unconfirmed
+        for im in todo:
+            im.method += f"; the exact confirmation over the point's field failed ({e.message()})"
+        return
+    primes = " and ".join(map(str, todo[0].modular_primes))
+    for im in todo:
+        try:
+            exact = _intersection(a, v, f"pair.{im.modes[0]}.{im.modes[1]}", *im.modes)
+        except SingularFailed as e:
+            im.method += f"; the exact confirmation over the point's field failed ({e.message()})"
+            continue
+        if exact.value is not None and exact.value == im.value:
+            found = f"modulo {primes}" if primes else "by Rees' theorem"
+            im.method = (exact.method + f" (exact, over the point's field), confirming the "
+                         f"value found {found}")
+            im.confirmed = True
+        else:
+            im.method = (exact.method + f" (exact) gives {exact.value}, against {im.value} "
+                         f"modulo {primes}: the exact value is reported")
+            im.value, im.confirmed = exact.value, False
+        im.method += _route_note(form)
+        # The exact basis gives the polynomial too: report that one, not the modular one.
+        im.hilbert_samuel_polynomial = exact.hilbert_samuel_polynomial
+        im.hilbert_samuel_note = exact.hilbert_samuel_note
+        if im.value is not None:
+            im.tangential = not im.cones_meet_only_at_origin
+
+
+def _route_note(form: dict | None) -> str:
+    """Which formulation of the local steps gave the result (see formulations())."""
+    if not form:
+        return ""
+    late = (f" (the first to finish, after the earlier formulations had {SLICE_SECONDS:g} s "
+            f"each)" if form["place"] else "")
+    return f"; local steps from {form['route']}{late}"
+
+
+def _read_local(a: Analysis, orbit: Orbit, v: dict, pairs, form: dict | None) -> None:
+    extra = ("a",)
+    through = [m.id for m in a.modes if v.get(f"mode.{m.id}.through") == "1"]
+    mults = {m: _int(v, f"mode.{m}.multiplicity") for m in through}
+    components = []
+    for k in range(1, _int(v, "cone.count", 0) + 1):
+        components.append(Component(
+            a.show(a.parse(v[f"cone.{k}.gens"], extra), extra), _int(v, f"cone.{k}.dim"),
+            _int(v, f"cone.{k}.multiplicity"), v[f"cone.{k}.embedded"] == "1",
+            _int(v, f"cone.{k}.degree")))
+    components.sort(key=lambda c: (c.embedded, -c.dimension, c.generators))
+    cone = TangentCone(a.show(a.parse(v["cone.gens"], extra), extra), _int(v, "cone.dim"),
+                       components)
+    results = []
+    for i, j in pairs:
+        key = f"pair.{i}.{j}"
+        if f"{key}.rees_bound" not in v:
+            continue
+        result = _intersection(a, v, key, i, j)
+        if result.method != "deferred" and result.intersection_length >= 0:
+            result.method += _route_note(form)
+        results.append(result)
+    for m in through:  # a real point where the mode is smooth: a real motion
+        if mults[m] == 1 and any(p.real for p in orbit.points):
+            a.modes[m - 1].real_motion = True
+    for point in orbit.points:
+        point.modes = through
+        point.multiplicity = _int(v, "point.multiplicity")
+        point.mode_multiplicities = {str(m): e for m, e in mults.items()}
+        point.tangent_cone = cone
+        point.intersection_multiplicities = results
+
+
+def _intersection(a: Analysis, v, key, i, j) -> IntersectionMultiplicity:
+    rees = _int(v, f"{key}.rees_bound")
+    only_origin = v[f"{key}.cones_meet_only_at_origin"] == "1"
+    length = _int(v, f"{key}.intersection_length")
+    method = v.get(f"{key}.method", "none")
+    value = _int(v, f"{key}.value", -1)
+    value = None if value < 0 else value
+    result = IntersectionMultiplicity(modes=[i, j], value=None, tangential=None, method="",
+                                      rees_bound=rees, cones_meet_only_at_origin=only_origin,
+                                      intersection_length=length)
+    if length < 0:
+        result.method = "not computed: the modes do not meet in an isolated point here"
+        return result
+    if method == "minimal-reduction":
+        r = _int(v, f"{key}.reduction_number")
+        why = _cohen_macaulay_reason(v, i, j)
+        if r == 0:
+            result.method = (f"parameter ideal: {why} and delta is generated by dim V{i} + "
+                             f"dim V{j} elements J (length(O/J) = length(O/delta)), so "
+                             f"e(delta) = length(O/delta)")
+        else:
+            result.method = (f"minimal reduction of the diagonal ideal ({why}; reduction "
+                             f"verified, delta^{r + 1} = J*delta^{r}); e(delta) = length(O/J)")
+        result.minimal_reduction = [s.strip() for s in v[f"{key}.minimal_reduction"].split(",")]
+        if r <= 1:
+            d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
+            result.hilbert_samuel_polynomial = _hilbert_samuel(value, value - length, d)
+            result.hilbert_samuel_note = (
+                "H(n) = dim O/delta^n for all n >= 1; exact since delta^2 = J*delta "
+                "(Huneke, Ooishi: e1 = e0 - length(O/delta))" if r else
+                "H(n) = dim O/delta^n for all n >= 1; exact since delta is generated by a "
+                "regular sequence")
+    elif method == "deferred":
+        result.method = "deferred"
+        return result
+    elif method == "delta-adic-modular":
+        primes = [int(q) for q in v[f"{key}.primes"].split(",") if q]
+        unlucky = [q for q in primes
+                   if _int(v, f"{key}.mod.{q}.intersection_length", -2) != length]
+        primes = [q for q in primes if q not in unlucky]
+        values = {q: _int(v, f"{key}.mod.{q}.value") for q in primes}
+        d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
+        polys = {}
+        for q in primes:
+            numerators = [[int(c) for c in v[f"{key}.mod.{q}.hilb.{b}"].split(",")][:-1]
+                          for b in range(1, _int(v, f"{key}.mod.{q}.hilb.count") + 1)]
+            polys[q] = _hilbert_samuel_from_series(numerators, _local_vars(a, v))
+        result.modular_primes = primes
+        if len(primes) >= 2 and len(set(values.values())) == 1 and \
+                all(len(c) - 1 == d for c in polys.values()) and \
+                len({tuple(c) for c in polys.values()}) == 1:
+            value = values[primes[0]]
+            result.hilbert_samuel_polynomial = _poly_in_n(polys[primes[0]])
+            result.hilbert_samuel_note = "H(n) = dim O/delta^n for all large n (modular)"
+            result.method = (f"one standard basis of the doubled ideal in a delta-adic local "
+                             f"ordering, modulo the primes {' and '.join(map(str, primes))} "
+                             f"(where the minimal polynomial has a root); both agree, which "
+                             f"is strong evidence, not a proof")
+        else:
+            value = None
+            result.method = ("delta-adic standard bases modulo primes disagree or are "
+                             "unlucky: " + ", ".join(f"{values[q]} mod {q}" for q in primes)
+                             + "".join(f", {q} unlucky (another length of O/delta)"
+                                       for q in unlucky))
+        if value is not None and only_origin and value != rees:
+            value = None  # an unlucky pair of primes; Rees' equality decides
+            result.hilbert_samuel_polynomial = result.hilbert_samuel_note = None
+    elif method == "delta-adic-standard-basis":
+        result.method = ("one standard basis of the doubled ideal in a delta-adic local "
+                         "ordering; e(delta) from its leading ideal")
+        numerators = [[int(c) for c in v[f"{key}.hilb.{b}"].split(",")][:-1]
+                      for b in range(1, _int(v, f"{key}.hilb.count") + 1)]
+        coeffs = _hilbert_samuel_from_series(numerators, _local_vars(a, v))
+        d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
+        if len(coeffs) - 1 != d or coeffs[-1] * _factorial(d) != value:
+            raise SingularFailed("intersection", f"modes {i}, {j}: the Hilbert-Samuel "
+                                 f"polynomial {_poly_in_n(coeffs)} disagrees with e = {value}")
+        result.hilbert_samuel_polynomial = _poly_in_n(coeffs)
+        result.hilbert_samuel_note = "H(n) = dim O/delta^n for all large n"
+    else:
+        result.method = "none of the tried minimal reductions could be verified"
+    if value is None and only_origin:
+        value = rees
+        result.method = "Rees: the tangent cones meet only at the origin, so i = e1*e2"
+    if value is not None and only_origin and value != rees:
+        raise SingularFailed("intersection", f"modes {i}, {j}: e(delta) = {value} contradicts "
+                             f"Rees' theorem (e1*e2 = {rees} with transversal cones)")
+    result.value = value
+    if value is not None:
+        result.tangential = not only_origin
+    return result
+
+
+def _int(values, key, default=None):
+    return pipeline._int(values, key, default)
+
+
+def _local_vars(a: Analysis, v: dict) -> int:
+    """The number of variables of the point's local rings (after the substitution)."""
+    return _int(v, "point.local_vars", len(a.names))
+
+
+def _cohen_macaulay_reason(v, i: int, j: int) -> str:
+    smooth = [v.get(f"mode.{m}.multiplicity") == "1" for m in (i, j)]
+    if all(smooth):
+        return "both modes are smooth at the point (a Cohen-Macaulay local ring)"
+    return ("both modes are smooth or curves at the point (reduced curves are Cohen-"
+            "Macaulay, so is the product)")
+
+
+def _binomial_in_n(shift: int, k: int) -> list[Fraction]:
+    """C(n + shift, k) as coefficients of a polynomial in n, lowest degree first."""
+    poly = [Fraction(1)]
+    for t in range(k):
+        poly = [Fraction(0)] + poly  # times n ...
+        for idx in range(len(poly) - 1):
+            poly[idx] += (shift - t) * poly[idx + 1]  # ... plus (shift - t) times the old
+    return [c / _factorial(k) for c in poly]
+
+
+def _poly_in_n(coeffs) -> str:
+    return format_poly(Poly(1, {(k,): c for k, c in enumerate(coeffs) if c}), ["n"])
+
+
+def _hilbert_samuel(e0: int, e1: int, d: int) -> str:
+    """e0*C(n+d-1, d) - e1*C(n+d-2, d-1) expanded in n."""
+    coeffs = [Fraction(0)] * (d + 1)
+    for idx, c in enumerate(_binomial_in_n(d - 1, d)):
+        coeffs[idx] += e0 * c
+    for idx, c in enumerate(_binomial_in_n(d - 2, d - 1)):
+        coeffs[idx] -= e1 * c
+    return _poly_in_n(coeffs)
+
+
+def _hilbert_samuel_from_series(numerators: list[list[int]], nu: int) -> list[Fraction]:
+    """H(n) = sum_{j<n} h_j where sum_j h_j t^j = S(t)/(1-t)^nu, S the sum of the
+    first Hilbert series numerators: for large n, H(n) = sum_i s_i C(n - i + nu - 1, nu)."""
+    s: list[int] = []
+    for q in numerators:
+        s += [0] * (len(q) - len(s))
+        for i, c in enumerate(q):
+            s[i] += c
+    coeffs = [Fraction(0)] * (nu + 1)
+    for i, si in enumerate(s):
+        for idx, c in enumerate(_binomial_in_n(nu - 1 - i, nu)):
+            coeffs[idx] += si * c
+    while len(coeffs) > 1 and coeffs[-1] == 0:
+        coeffs.pop()
+    return coeffs
+
+
+def _factorial(k: int) -> int:
+    out = 1
+    for t in range(2, k + 1):
+        out *= t
+    return out
+
+
