@@ -21,7 +21,6 @@ import time
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
-from . import analysis as pipeline  # a cycle: only its functions are used, at run time
 from . import numberfield as nf
 from .errors import SingularFailed, SingularTimeout
 from .polynomials import Poly, format_poly, to_singular
@@ -558,3 +557,6 @@ def _factorial(k: int) -> int:
     return out
 
 
+# Last, for the import cycle: the pipeline imports this module, and this one only uses
+# the pipeline's functions when it runs (whichever of the two is imported first).
+from . import analysis as pipeline  # noqa: E402
