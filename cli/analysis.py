@@ -497,7 +497,7 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
         for k, (batch, _) in enumerate(jobs):
             threads[k].join()
             place, outcome = outcomes[k]
-            form = forms[place]
+            form = dict(forms[place], place=place) if forms[place] else None
             if isinstance(outcome, SingularTimeout):  # keep the points that finished
                 a.timings[outcome.step] = outcome.seconds
                 a.note_values(outcome.values)

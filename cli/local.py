@@ -305,7 +305,7 @@ def _deferred_delta_adic(a: Analysis, orbit: Orbit, forms: list[dict]) -> None:
             if isinstance(outcome, SingularTimeout):
                 a.timings[outcome.step] = outcome.seconds
             raise outcome
-        return _point_values(a.record(outcome), 1), forms[k]
+        return _point_values(a.record(outcome), 1), dict(forms[k], place=k)
 
     try:
         v, form = delta_adic_run("modular", _modular_data(a, orbit), a.options.timeout)
@@ -361,8 +361,8 @@ def _route_note(form: dict | None) -> str:
     """Which formulation of the local steps gave the result (see formulations())."""
     if not form:
         return ""
-    late = (f" (the first to finish, after the earlier formulations had {SLICE_SECONDS:g} s "
-            f"each)" if form["place"] else "")
+    late = (f" (the first to finish: it joined the race after {form['place'] * SLICE_SECONDS:g} s)"
+            if form["place"] else "")
     return f"; local steps from {form['route']}{late}"
 
 

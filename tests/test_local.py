@@ -1,0 +1,117 @@
+"""The local analysis starts from simple generators and races other formulations
+(issue 11): exchanged points of a symmetric mechanism get the same results by the
+first formulation, every formulation gives the same results, and a stalled one is
+overtaken by the next."""
+
+import pytest
+
+from conftest import ROOT
+from helpers import analyze_json
+from mmode import analysis, local
+from mmode.polynomials import Poly
+from mmode.singular import find_singular
+from mmode.spec import load_spec
+
+pytestmark = pytest.mark.singular
+
+SLOT = ROOT / "mechanisms" / "slider-crank-osculating-slot.yaml"
+ORDER3 = ROOT / "tests" / "golden" / "contact-order-3-dyad-in-a-slot" / "spec.yaml"
+SWAP = [2, 3, 0, 1, 4, 5]  # (c1, s1) <-> (c2, s2)
+
+
+def _permuted(p: Poly, perm) -> Poly:
+    return Poly(p.nvars, {tuple(e[perm[k]] for k in range(p.nvars)): c
+                          for e, c in p.terms.items()})
+
+
+def _facts(point):
+    cone = point["tangent_cone"]
+    return (point["multiplicity"], sorted(point["mode_multiplicities"].values()),
+            sorted((c["dimension"], c["multiplicity"], c["degree"]) for c in cone["components"]),
+            [(i["modes"], i["value"], i["tangential"], i["intersection_length"],
+              i["hilbert_samuel_polynomial"]) for i in point["intersection_multiplicities"]])
+
+
+@pytest.mark.parametrize("spec", [SLOT, ORDER3], ids=["order-4", "order-3"])
+def test_exchanged_points_get_the_same_results_and_neither_stalls(spec):
+    mechanism = load_spec(spec)
+    # The equations are invariant under the swap of the two links.
+    assert {_permuted(p, SWAP) for p in mechanism.equations} == set(mechanism.equations)
+    report = analyze_json(spec)
+    real = {tuple(p["numeric"]): p for p in report["singular_points"] if p["real"]}
+    assert len(real) == 2
+    first, second = real
+    assert tuple(first[SWAP[k]] for k in range(6)) == second  # exchanged by the swap
+    assert _facts(real[first]) == _facts(real[second])
+    # The route taken: the first formulation (simple generators) finished at both;
+    # no other formulation had to join the race.
+    for point in real.values():
+        for im in point["intersection_multiplicities"]:
+            assert "local steps from the input equations" in im["method"]
+            assert "the first to finish" not in im["method"]
+
+
+FORMULATIONS = local.formulations
+
+
+def _rotated(k):
+    return lambda a: (lambda forms: forms[k:] + forms[:k])(FORMULATIONS(a))
+
+
+@pytest.mark.parametrize("spec", [
+    SLOT, ROOT / "tests" / "golden" / "cusp-and-tangent-circle" / "spec.yaml",
+    ROOT / "tests" / "golden" / "cone-and-curve-tangent-to-a-ruling" / "spec.yaml",
+    ROOT / "tests" / "golden" / "cone-surface-and-tangent-curve-at-sqrt2" / "spec.yaml"],
+    ids=lambda p: p.parent.name if p.name == "spec.yaml" else p.stem)
+def test_every_formulation_gives_the_same_results(spec, monkeypatch):
+    results = []
+    for k in range(3):
+        monkeypatch.setattr(local, "formulations", _rotated(k))
+        report = analyze_json(spec, keep_scripts=None)
+        points = sorted(report["singular_points"], key=lambda p: p["numeric"])
+        results.append([(p["numeric"], _facts(p), p["tangent_cone"]["generators"])
+                        for p in points])
+    assert results[0] == results[1] == results[2]
+
+
+def test_the_stall_of_issue_11_is_overtaken(monkeypatch):
+    """With the reduced Groebner bases first (the route before issue 11), the slot's
+    second point does not finish (it did not in 100 s); the simple generators join the
+    race after their slice and finish first: i = 4 at both points, and the report
+    says which formulation gave which."""
+    monkeypatch.setattr(local, "formulations", _rotated(2))  # Groebner, simple, reversed
+    report = analyze_json(SLOT, keep_scripts=None)
+    assert report["status"] == "ok" and not report["not_computed"]
+    by_point = {tuple(p["numeric"]): p["intersection_multiplicities"][0]
+                for p in report["singular_points"]}
+    assert {im["value"] for im in by_point.values()} == {4}
+    second = by_point[("1", "0", "0", "1", "1", "1")]["method"]
+    assert "local steps from the input equations" in second
+    assert "the first to finish: it joined the race after 2 s" in second
+
+
+STALL = ('option(noredefine); option(noloadLib); option(redSB); option(redTail);\n'
+         'int k = 0; while (1) { k = k + 1; }\nquit;\n')
+
+
+def test_a_stalled_formulation_is_overtaken_by_the_next(monkeypatch):
+    """The first formulation's run stands in for a stall (a real Singular in an endless
+    loop); after its slice the second joins and finishes: its results are reported and
+    the method says which formulation gave them."""
+    real = analysis._local_script
+
+    def stall_first(a, step, pairs, points):
+        if points[0]["formulation"]["place"] == 0:
+            return STALL
+        return real(a, step, pairs, points)
+
+    monkeypatch.setattr(analysis, "_local_script", stall_first)
+    monkeypatch.setattr(local, "SLICE_SECONDS", 0.5)
+    mechanism = load_spec(SLOT)
+    report = analysis.analyze(mechanism, analysis.Options(find_singular(), timeout=60))
+    assert report.status == "ok" and not report.not_computed
+    ims = [im for p in report.singular_points for im in p.intersection_multiplicities]
+    assert [im.value for im in ims] == [4, 4]
+    assert all("reverse variable order (the first to finish: it joined the race after 0.5 s)"
+               in im.method for im in ims)
+    assert any(step.endswith("-reversed") for step in report.timings["runs"])
