@@ -7,11 +7,15 @@ For every mechanism in mechanisms/ (or those given):
     H(k) = dim O/(J + delta^k) of the diagonal ideal over the exact number
     field for k = 1 .. d + 2, each run bounded by --bound seconds;
   * floor: a hand-written single Singular script doing the same steps
-    (bench/floor/<mechanism>.sing), if there is one.
+    (bench/floor/<mechanism>.sing), if there is one;
+  * points: each singular point's local analysis as a run of its own (medians of
+    --runs), and the slowest point's run over the median point's run (issue 11:
+    at most 10x; exchanged points of a symmetric mechanism should cost the same).
 Medians over --runs runs; ratios are baseline / mmode (speed-up) and
 mmode / floor (overhead).  Writes the results as JSON too (--json).
 
     python bench/run.py [--runs 5] [--bound 120] [--json bench/results.json] [SPEC ...]
+    python bench/run.py --points-only [--runs 3] [--json FILE] [SPEC ...]  # that column
 """
 
 from __future__ import annotations
@@ -26,6 +30,8 @@ import sys
 import time
 from pathlib import Path
 
+from mmode import analysis as pipeline
+from mmode import local
 from mmode.analysis import Analysis, Options, analyze, decompose, find_points
 from mmode.errors import SingularTimeout
 from mmode.polynomials import to_singular
@@ -136,6 +142,51 @@ def time_literal(spec, bound):
     return out
 
 
+def time_points(spec, runs, timeout):
+    """Each singular point's local run alone (wall seconds of the Singular run, and the
+    seconds Singular measured inside it), medians over runs; the ratio of the slowest
+    point's run to the median point's."""
+    a = Analysis(load_spec(spec), Options(find_singular(), timeout=timeout))
+    try:
+        decompose(a)
+        find_points(a)
+    except SingularTimeout:
+        return {"points": {}, "ratio": None, "note": "the decomposition hit the time limit"}
+    pairs, contexts = local.point_contexts(a)
+    forms = local.formulations(a) if contexts else []
+    wall: dict[str, list[float]] = {}
+    inside: dict[str, list[float]] = {}
+    for _ in range(runs):
+        for k, orbit in enumerate(a.orbits):
+            name = orbit.points[0].id.split(".")[0] if orbit.points else f"q{k + 1}"
+            # The whole race for the point, as mmode runs a point alone (formulations
+            # on the cores there are, then one more each slice).
+            start = time.perf_counter()
+            for batch, values, error, form in pipeline._run_point_batches(
+                    a, pairs, contexts, [[k]], forms):
+                pass
+            wall.setdefault(name, []).append(timeout if error else time.perf_counter() - start)
+            inside.setdefault(name, []).append(sum(
+                int(v) for key, v in values.items()
+                if key in ("p1.time.tangent_cones", "p1.time.multiplicities")) / 1000)
+    points = {name: {"run": median(w), "singular": median(inside[name])}
+              for name, w in wall.items()}
+    runs_ = [p["run"] for p in points.values()]
+    ratio = max(runs_) / median(runs_) if runs_ else None
+    return {"points": points, "ratio": ratio, "note": None if runs_ else "no singular points"}
+
+
+def print_points(name, pts):
+    if pts["ratio"] is None:
+        print(f"  points: {pts['note']}")
+        return
+    slowest = max(pts["points"], key=lambda k: pts["points"][k]["run"])
+    print(f"  points {len(pts['points'])}: median run "
+          f"{fmt(median([p['run'] for p in pts['points'].values()]))}, slowest "
+          f"{slowest} {fmt(pts['points'][slowest]['run'])}, ratio {pts['ratio']:.2f}"
+          + ("" if pts["ratio"] <= 10 else "  (over 10)"))
+
+
 def time_floor(spec, runs, singular):
     floor = ROOT / "bench" / "floor" / (Path(spec).stem + ".sing")
     if not floor.exists():
@@ -172,8 +223,20 @@ def main(argv=None):
     parser.add_argument("--json", type=Path, help="write the results here as JSON")
     parser.add_argument("--timeout", type=float, default=60.0,
                         help="mmode's --timeout (a run that hits it is marked)")
+    parser.add_argument("--points-only", action="store_true",
+                        help="only the per-point local runs and their ratio")
     args = parser.parse_args(argv)
     specs = args.specs or sorted((ROOT / "mechanisms").glob("*.yaml"))
+    if args.points_only:
+        out = {}
+        print(f"per-point local runs, median of {args.runs}")
+        for spec in specs:
+            print(Path(spec).stem)
+            out[Path(spec).stem] = time_points(spec, args.runs, args.timeout)
+            print_points(Path(spec).stem, out[Path(spec).stem])
+        if args.json:
+            args.json.write_text(json.dumps(out, indent=2) + "\n")
+        return 0
     singular = find_singular()
     results = {"machine": {"cpus": os.cpu_count(), "platform": platform.platform(),
                            "python": platform.python_version()},
@@ -185,9 +248,11 @@ def main(argv=None):
         mm = time_mmode(spec, args.runs, args.timeout)
         lit = time_literal(spec, args.bound)
         floor = time_floor(spec, args.runs, singular)
+        pts = time_points(spec, args.runs, args.timeout)
         lit_total = lit.get("whole")
         results["mechanisms"][Path(spec).stem] = {
             "mmode": mm, "literal": lit, "floor": floor, "literal_total": lit_total,
+            "points": pts,
             "speedup_vs_literal": ratio(lit_total, mm["singular"]),
             "overhead_vs_floor": ratio(mm["process"], floor),
             "overhead_target": overhead_target(floor),
@@ -208,6 +273,7 @@ def main(argv=None):
             target = overhead_target(floor)
             print(f"  {'target':<16}{fmt(target):>12}   (1.5 x floor + 0.4 s): "
                   + ("met" if mm["process"] <= target else "NOT met"))
+        print_points(Path(spec).stem, pts)
         for note in lit["unfinished"]:
             print(f"  literal: {note} (counted as the bound)")
     if args.json:

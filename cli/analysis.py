@@ -453,8 +453,8 @@ def _num(z) -> str:
 def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[list[int]],
                        forms: list[dict] | None = None):
     """Run each batch of points (indices into a.orbits) in a Singular process of its own,
-    concurrently, each raced by the other formulations once it has had a slice of time
-    (local.race); yield (batch, values printed, the error or None, the formulation)
+    concurrently, each raced by the other formulations (local.race: at once on cores
+    to spare, else once it has had a slice of time); yield (batch, values printed, the error or None, the formulation)
     in order."""
     forms = forms or [None]
     jobs = []
@@ -474,6 +474,8 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
         return
 
     outcomes: list = [None] * len(jobs)
+    # Cores to spare (fewer batches than cores) race formulations from the start.
+    together = max(1, local.cpu_count() // len(jobs))
     # Set when the caller is done or gone (Ctrl-C, an error): the runs still going are
     # killed, not left running on their own.
     cancel = threading.Event()
@@ -482,7 +484,7 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
         try:
             outcomes[k] = local.race(run_singular, a.options.singular, runs,
                                      timeout=a.options.timeout, keep_dir=a.options.keep_dir,
-                                     stop=cancel)
+                                     stop=cancel, together=together)
         except BaseException as e:  # noqa: BLE001 - handed to the caller below
             outcomes[k] = (0, e)
 

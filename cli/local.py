@@ -7,10 +7,11 @@ multiplicity of every pair of modes (Piipponen et al., Def. 2.4).
 Every local step starts from the simplest generators there are (issue 11): the
 variables the equations give as functions of the others are substituted first,
 then the input equations stand for V where they generate the radical, and a few
-generators for each mode.  No formulation is trusted to finish: if a run has not
-finished after a slice of time, the same points start again in another
-formulation (another variable order, then the reduced Groebner bases in all
-variables), and the first run to finish is taken; the report names it.
+generators for each mode.  No formulation is trusted to finish (each of those
+tried stalls somewhere): the same points run in other formulations too (the
+reduced Groebner bases, in all variables or substituted, Lazard's method for
+the local standard bases), at once on cores to spare, else each after a slice
+of time; the first run to finish is taken, and the report names it.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from .singular import RunResult, cpu_count
 if TYPE_CHECKING:
     from .analysis import Analysis, Orbit
 
-SLICE_SECONDS = 2.0  # a formulation's head start before the next one joins the race
+SLICE_SECONDS = 0.5  # a formulation's head start before the next one joins the race
 
 
 def substitution(equations: list[Poly], n: int) -> dict[int, Poly]:
@@ -90,26 +91,37 @@ def formulations(a: Analysis) -> list[dict]:
     radical = "the input equations" if a.ideal.get("radical") else "few generators of the radical"
     simple = f"{radical} and few generators of each mode, {where}"
 
-    def form(label, order, route, simplify=True, substituted=True):
+    def form(label, order, route, simplify=True, substituted=True, lazard=False):
         use = order if substituted else list(range(n))
         return {"label": label, "route": route, "names": [names[k] for k in use],
                 "indices": use, "kept": [k in use for k in range(n)],
                 "substituted": sorted(subs) if substituted else [],
-                "images": images if substituted else list(names), "simple": simplify}
+                "images": images if substituted else list(names), "simple": simplify,
+                "lazard": lazard}
 
-    forms = [form("simple", kept, simple),
-             form("reversed", kept[::-1], simple + ", in the reverse variable order"),
+    mora_text, lazard_text = ("; local standard bases by Mora's algorithm",
+                              "; local standard bases by Lazard's method (homogenised)")
+    basis = f"the reduced Groebner bases of the radical and the modes, {where}"
+    # No formulation finishes everywhere (measured: the first stalls on the Kong 3-RER
+    # and the Watt six-bar, the second, the route before issue 11, on the slot
+    # mechanisms, the third on a slot and the fourth on the Watt six-bar): they race.
+    forms = [form("simple", kept, simple + mora_text),
              form("groebner", None, "the reduced Groebner bases of the radical and the "
-                  "modes in all variables", simplify=False, substituted=False)]
+                  "modes in all variables" + mora_text, simplify=False, substituted=False),
+             form("basis", kept, basis + mora_text, simplify=False),
+             form("lazard", kept, simple + lazard_text, lazard=True)]
+    if not subs:  # the third is the second then
+        del forms[2]
     for place, f in enumerate(forms):
         f["place"] = place
     return forms
 
 
-def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading.Event):
-    """Run [(step, script thunk)] for the same points: the first at once, each next
-    one after another slice while none has finished, all within the first's time
-    limit.  Returns (index, RunResult) of the first to finish; a time limit ends
+def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading.Event,
+         together: int = 1):
+    """Run [(step, script thunk)] for the same points: the first ``together`` at once
+    (the cores there are to spare), each next one after another slice while none has
+    finished, all within the first's time limit.  Returns (index, RunResult) of the first to finish; a time limit ends
     the race (all runs share it): (index, that SingularTimeout, with what it
     printed); a failing run lets the next one start at once, and if all fail,
     (0, the first one's error).  ``stop`` (set by the caller when
@@ -139,7 +151,8 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
         threads[-1].start()
 
     try:
-        launch()
+        for _ in range(max(1, min(together, len(runs)))):
+            launch()
         with done:
             while True:
                 winner = next((k for k, r in outcomes.items() if isinstance(r, RunResult)), None)
@@ -148,7 +161,8 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
                 if winner is not None or timeouts or (all_failed and len(threads) == len(runs)):
                     break
                 if len(threads) < len(runs):
-                    due = len(threads) * SLICE_SECONDS - (time.monotonic() - start)
+                    due = ((len(threads) - max(1, together) + 1) * SLICE_SECONDS
+                           - (time.monotonic() - start))
                     if timeout - (time.monotonic() - start) < 0.5:
                         runs = runs[:len(threads)]  # no time left to start another
                     elif all_failed or due <= 0:
@@ -168,25 +182,7 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
 def analyse_points(a: Analysis) -> Analysis:
     """At each orbit (once for all its conjugates): modes through it, multiplicities,
     tangent cone and its components, intersection multiplicities of pairs of modes."""
-    n = len(a.names)
-    count = len(a.modes)
-    pairs = [(i, j) for i in range(1, count + 1) for j in range(i + 1, count + 1)]
-    rng = random.Random(20161)
-    contexts = []
-    for orbit in a.orbits:
-        reductions = {}
-        for i, j in pairs:
-            d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
-            reductions[(i, j)] = [[[rng.randint(-9, 9) or 1 for _ in range(n)]
-                                   for _ in range(d)] for _ in range(3)]
-        degree = len(orbit.minpoly) - 1
-        route = a.options.multiplicity
-        # Over a number field the exact delta-adic basis can take minutes (Q(sqrt 3),
-        # the slider-crank): auto defers it, to run it modulo two primes, then exactly;
-        # --multiplicity modular does that everywhere.
-        contexts.append(_point_context(
-            a, orbit, reductions, force=route in ("delta-adic", "modular"),
-            defer=route == "modular" or (route == "auto" and degree > 1)))
+    pairs, contexts = point_contexts(a)
     forms = formulations(a) if contexts else []
     # Orbits are independent: one Singular process per core, each taking its share of
     # the orbits in turn (a process start and library load cost about 40 ms each).
@@ -218,6 +214,30 @@ def analyse_points(a: Analysis) -> Analysis:
     for orbit in a.orbits:
         _deferred_delta_adic(a, orbit, forms)
     return a
+
+
+def point_contexts(a: Analysis) -> tuple[list, list[dict]]:
+    """The pairs of modes and, for each orbit, what local.sing.j2 needs of it."""
+    n = len(a.names)
+    count = len(a.modes)
+    pairs = [(i, j) for i in range(1, count + 1) for j in range(i + 1, count + 1)]
+    rng = random.Random(20161)
+    contexts = []
+    for orbit in a.orbits:
+        reductions = {}
+        for i, j in pairs:
+            d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
+            reductions[(i, j)] = [[[rng.randint(-9, 9) or 1 for _ in range(n)]
+                                   for _ in range(d)] for _ in range(3)]
+        degree = len(orbit.minpoly) - 1
+        route = a.options.multiplicity
+        # Over a number field the exact delta-adic basis can take minutes (Q(sqrt 3),
+        # the slider-crank): auto defers it, to run it modulo two primes, then exactly;
+        # --multiplicity modular does that everywhere.
+        contexts.append(_point_context(
+            a, orbit, reductions, force=route in ("delta-adic", "modular"),
+            defer=route == "modular" or (route == "auto" and degree > 1)))
+    return pairs, contexts
 
 
 def _read_batch(a: Analysis, pairs, batch: list[int], values: dict, form) -> list[int]:
@@ -298,7 +318,8 @@ def _deferred_delta_adic(a: Analysis, orbit: Orbit, forms: list[dict]) -> None:
         stop = threading.Event()
         try:
             k, outcome = race(pipeline.run_singular, a.options.singular, runs,
-                              timeout=timeout, keep_dir=a.options.keep_dir, stop=stop)
+                              timeout=timeout, keep_dir=a.options.keep_dir, stop=stop,
+                              together=cpu_count())
         finally:
             stop.set()
         if isinstance(outcome, BaseException):
@@ -361,8 +382,8 @@ def _route_note(form: dict | None) -> str:
     """Which formulation of the local steps gave the result (see formulations())."""
     if not form:
         return ""
-    late = (f" (the first to finish: it joined the race after {form['place'] * SLICE_SECONDS:g} s)"
-            if form["place"] else "")
+    late = (f" (raced against {form['place']} formulation{'s' if form['place'] > 1 else ''} "
+            f"before it in the list, it finished first)" if form["place"] else "")
     return f"; local steps from {form['route']}{late}"
 
 

@@ -3,6 +3,8 @@
 first formulation, every formulation gives the same results, and a stalled one is
 overtaken by the next."""
 
+import re
+
 import pytest
 
 from conftest import ROOT
@@ -54,6 +56,14 @@ def test_exchanged_points_get_the_same_results_and_neither_stalls(spec):
 FORMULATIONS = local.formulations
 
 
+def _analysis_of(spec):
+    """Just enough of an analysis for local.formulations (whether I is radical only
+    changes a text)."""
+    a = analysis.Analysis(load_spec(spec), analysis.Options(find_singular()))
+    a.ideal = {"radical": True}
+    return a
+
+
 def _rotated(k):
     return lambda a: (lambda forms: forms[k:] + forms[:k])(FORMULATIONS(a))
 
@@ -65,7 +75,7 @@ def _rotated(k):
     ids=lambda p: p.parent.name if p.name == "spec.yaml" else p.stem)
 def test_every_formulation_gives_the_same_results(spec, monkeypatch):
     results = []
-    for k in range(3):
+    for k in range(len(FORMULATIONS(_analysis_of(spec)))):
         monkeypatch.setattr(local, "formulations", _rotated(k))
         report = analyze_json(spec, keep_scripts=None)
         points = sorted(report["singular_points"], key=lambda p: p["numeric"])
@@ -76,18 +86,17 @@ def test_every_formulation_gives_the_same_results(spec, monkeypatch):
 
 def test_the_stall_of_issue_11_is_overtaken(monkeypatch):
     """With the reduced Groebner bases first (the route before issue 11), the slot's
-    second point does not finish (it did not in 100 s); the simple generators join the
-    race after their slice and finish first: i = 4 at both points, and the report
+    second point does not finish (it did not in 100 s); the next formulation joins the
+    race after its slice and finishes first: i = 4 at both points, and the report
     says which formulation gave which."""
-    monkeypatch.setattr(local, "formulations", _rotated(2))  # Groebner, simple, reversed
+    monkeypatch.setattr(local, "formulations", _rotated(1))  # Groebner bases first
     report = analyze_json(SLOT, keep_scripts=None)
     assert report["status"] == "ok" and not report["not_computed"]
     by_point = {tuple(p["numeric"]): p["intersection_multiplicities"][0]
                 for p in report["singular_points"]}
     assert {im["value"] for im in by_point.values()} == {4}
     second = by_point[("1", "0", "0", "1", "1", "1")]["method"]
-    assert "local steps from the input equations" in second
-    assert "the first to finish: it joined the race after 2 s" in second
+    assert "in all variables" not in second and "it finished first" in second
 
 
 STALL = ('option(noredefine); option(noloadLib); option(redSB); option(redTail);\n'
@@ -106,12 +115,13 @@ def test_a_stalled_formulation_is_overtaken_by_the_next(monkeypatch):
         return real(a, step, pairs, points)
 
     monkeypatch.setattr(analysis, "_local_script", stall_first)
-    monkeypatch.setattr(local, "SLICE_SECONDS", 0.5)
+    monkeypatch.setattr(local, "SLICE_SECONDS", 0.2)
     mechanism = load_spec(SLOT)
     report = analysis.analyze(mechanism, analysis.Options(find_singular(), timeout=60))
     assert report.status == "ok" and not report.not_computed
     ims = [im for p in report.singular_points for im in p.intersection_multiplicities]
     assert [im.value for im in ims] == [4, 4]
-    assert all("reverse variable order (the first to finish: it joined the race after 0.5 s)"
-               in im.method for im in ims)
-    assert any(step.endswith("-reversed") for step in report.timings["runs"])
+    assert all("local steps from the input equations" not in im.method and
+               "it finished first" in im.method for im in ims)
+    assert all(step.endswith(("-groebner", "-basis", "-lazard"))
+               for step in report.timings["runs"] if re.search(r"-point\d", step))
