@@ -121,11 +121,11 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
          together: int = 1):
     """Run [(step, script thunk)] for the same points: the first ``together`` at once
     (the cores there are to spare), each next one after another slice while none has
-    finished, all within the first's time limit.  Returns (index, RunResult) of the first to finish; a time limit ends
-    the race (all runs share it): (index, that SingularTimeout, with what it
-    printed); a failing run lets the next one start at once, and if all fail,
-    (0, the first one's error).  ``stop`` (set by the caller when
-    it is done or gone) kills every run still going."""
+    finished, all within the first's time limit.  Returns (index, outcome): the first
+    RunResult; else, once every run started has ended, the time limit's
+    SingularTimeout that printed the most (they share the limit), or if all runs
+    failed, the first one's error.  A failing run lets the next one start at once.
+    ``stop`` (set by the caller when it is done or gone) kills every run still going."""
     inner = threading.Event()
     threading.Thread(target=lambda: (stop.wait(), inner.set()), daemon=True).start()
     done = threading.Condition()
@@ -157,22 +157,24 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
             while True:
                 winner = next((k for k, r in outcomes.items() if isinstance(r, RunResult)), None)
                 timeouts = [k for k, r in outcomes.items() if isinstance(r, SingularTimeout)]
-                all_failed = len(outcomes) == len(threads)
-                if winner is not None or timeouts or (all_failed and len(threads) == len(runs)):
+                ended = len(outcomes) == len(threads)
+                if winner is not None or (ended and (timeouts or len(threads) == len(runs)
+                                                     or inner.is_set())):
                     break
-                if len(threads) < len(runs):
-                    due = ((len(threads) - max(1, together) + 1) * SLICE_SECONDS
-                           - (time.monotonic() - start))
-                    if timeout - (time.monotonic() - start) < 0.5:
-                        runs = runs[:len(threads)]  # no time left to start another
-                    elif all_failed or due <= 0:
-                        launch()
-                    else:
-                        done.wait(due)
+                left = timeout - (time.monotonic() - start)
+                due = (len(threads) - max(1, together) + 1) * SLICE_SECONDS - (timeout - left)
+                if len(threads) < len(runs) and left < 0.5:
+                    runs = runs[:len(threads)]  # no time left to start another
+                elif len(threads) < len(runs) and (ended or due <= 0):
+                    launch()
                 else:
-                    done.wait()
-        k = winner if winner is not None else min(timeouts or outcomes)
-        return k, outcomes[k]
+                    done.wait(due if len(threads) < len(runs) else None)
+        if winner is not None:
+            return winner, outcomes[winner]
+        if timeouts:
+            k = max(timeouts, key=lambda t: len(outcomes[t].values))
+            return k, outcomes[k]
+        return 0, outcomes[0]
     finally:
         inner.set()
         for t in threads:

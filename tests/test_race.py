@@ -1,0 +1,92 @@
+"""The race of formulations (local.race) on stand-in runs: no Singular, only the
+scheduling: who starts when, who wins, what a time limit or a failure leaves."""
+
+import threading
+import time
+
+import pytest
+
+from mmode import local
+from mmode.errors import SingularFailed, SingularTimeout
+from mmode.singular import Cancelled, RunResult
+
+
+def _runner(behaviour, started):
+    """A stand-in for run_singular: behaviour[step] = (seconds, outcome), outcome
+    'ok', 'fail' or 'timeout'; records when each run started."""
+    t0 = time.monotonic()
+
+    def run(singular, script, *, step, timeout, keep_dir, cancel):
+        started[step] = time.monotonic() - t0
+        seconds, outcome = behaviour[step]
+        if outcome == "timeout":
+            seconds = timeout
+        if cancel.wait(seconds):
+            raise Cancelled(step)
+        if outcome == "ok":
+            return RunResult(step, {"by": step}, seconds)
+        if outcome == "timeout":
+            raise SingularTimeout(step, timeout, {"by": step, "n": "1"} if step == "b" else {})
+        raise SingularFailed(step, "stand-in failure")
+    return run
+
+
+def _race(behaviour, together=1, timeout=10.0):
+    started = {}
+    stop = threading.Event()
+    try:
+        result = local.race(_runner(behaviour, started), None,
+                            [(step, lambda: "") for step in behaviour],
+                            timeout=timeout, keep_dir=None, stop=stop, together=together)
+    finally:
+        stop.set()
+    return result, started
+
+
+@pytest.fixture(autouse=True)
+def short_slices(monkeypatch):
+    monkeypatch.setattr(local, "SLICE_SECONDS", 0.2)
+
+
+def test_a_quick_first_run_races_alone():
+    (k, result), started = _race({"a": (0.01, "ok"), "b": (0.01, "ok")})
+    assert k == 0 and result.values == {"by": "a"} and list(started) == ["a"]
+
+
+def test_the_next_joins_after_a_slice_and_the_first_to_finish_wins():
+    (k, result), started = _race({"a": (5, "ok"), "b": (0.05, "ok"), "c": (0.05, "ok")})
+    assert k == 1 and result.values == {"by": "b"}
+    assert 0.15 < started["b"] < 0.5 and "c" not in started
+
+
+def test_cores_to_spare_start_runs_together():
+    (k, _), started = _race({"a": (5, "ok"), "b": (0.05, "ok")}, together=2)
+    assert k == 1 and started["b"] < 0.1
+
+
+def test_a_failure_lets_the_next_start_at_once():
+    (k, result), started = _race({"a": (0.01, "fail"), "b": (0.01, "ok")})
+    assert k == 1 and started["b"] < 0.15
+
+
+def test_all_failing_gives_the_first_error():
+    (k, error), _ = _race({"a": (0.01, "fail"), "b": (0.01, "fail")})
+    assert k == 0 and isinstance(error, SingularFailed)
+
+
+def test_a_time_limit_ends_the_race_with_what_printed_the_most():
+    (k, error), started = _race({"a": (0, "timeout"), "b": (0, "timeout"),
+                                 "c": (0, "timeout")}, timeout=1.5)
+    assert isinstance(error, SingularTimeout) and error.values.get("n") == "1"
+    assert set(started) == {"a", "b", "c"}
+
+
+def test_a_first_run_that_hits_the_limit_at_once_starts_no_other():
+    """(What the point-batch test of test_runner.py relies on.)"""
+    def run(singular, script, *, step, timeout, keep_dir, cancel):
+        started.append(step)
+        raise SingularTimeout(step, timeout, {})
+    started = []
+    k, error = local.race(run, None, [("a", str), ("b", str)], timeout=10, keep_dir=None,
+                          stop=threading.Event())
+    assert k == 0 and isinstance(error, SingularTimeout) and started == ["a"]
