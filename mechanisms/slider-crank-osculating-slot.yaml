@@ -1,7 +1,7 @@
 name: 2R dyad in a slot of a parabola and its osculating circle at the vertex
 source: >-
-  mmode issue 11 (a mechanism of the kind of Piipponen, Mueller, Hyry, Tuomela, Sec. 3.1,
-  with a slot of two curves in 4-point contact)
+  mmode issue 11; a slot mechanism of the kind of S. Piipponen, A. Mueller, E. Hyry,
+  J. Tuomela, Sec. 3.1, with two curves in 4-point contact
 description: >-
   A planar 2R chain with unit links, (c_i, s_i) the cos and sin of the joint angles, whose
   tip (x, y) runs in a slot made of the parabola P: y = 1 + (x - 1)^2 and its osculating
