@@ -26,7 +26,8 @@ from .errors import MmodeError, SingularFailed, SingularTimeout, SpecError
 from .polynomials import ExprError, Poly, format_poly, parse_ideal, to_singular
 from .render import render_script
 from .results import Component, Field, Mode, Report, SingularPoint, SingularSetPart
-from .singular import RunResult, Singular, run_first, run_singular, version_text
+from .singular import (RunResult, Singular, cpu_count, run_first, run_singular,
+                       version_text)
 from .spec import Mechanism
 
 PORTFOLIO = ("minAssChar", "minAssGTZ")  # raced by --decomposition auto (with minAssSplit)
@@ -454,8 +455,8 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
                        forms: list[dict] | None = None):
     """Run each batch of points (indices into a.orbits) in a Singular process of its own,
     concurrently, each raced by the other formulations (local.race: at once on cores
-    to spare, else once it has had a slice of time); yield (batch, values printed, the error or None, the formulation)
-    in order."""
+    to spare, else once it has had a slice of time); yield (batch, values printed, the
+    error or None, the formulation that printed them) in order."""
     forms = forms or [None]
     jobs = []
     for b, batch in enumerate(batches, start=1):
@@ -475,7 +476,7 @@ def _run_point_batches(a: Analysis, pairs, contexts: list[dict], batches: list[l
 
     outcomes: list = [None] * len(jobs)
     # Cores to spare (fewer batches than cores) race formulations from the start.
-    together = max(1, local.cpu_count() // len(jobs))
+    together = max(1, cpu_count() // len(jobs))
     # Set when the caller is done or gone (Ctrl-C, an error): the runs still going are
     # killed, not left running on their own.
     cancel = threading.Event()
