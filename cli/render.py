@@ -25,8 +25,9 @@ as ``p<k>.*``)
     indices: list[int] (their places in names), kept: list[bool] (per variable),
     substituted: list[int] (places of the variables given as functions of the others),
     images: list[str] (each variable's image under that substitution), simple: bool
-    (few generators, else the Groebner bases), label, route, place} (see
-    ``local.formulations``), points: list of, for each point:
+    (few generators, else the Groebner bases), lazard: bool (local standard bases by
+    Lazard's method, else Mora's), label, route, place} (see ``local.formulations``),
+    points: list of, for each point:
     {minpoly: str | None (in the parameter ``a``), coordinates: list[str],
     reductions: dict[(i, j), list[list[list[int]]]] (coefficients per variable of
     names), force_delta_adic: bool, defer_delta_adic: bool (leave it to a later run),

@@ -125,3 +125,17 @@ def test_a_stalled_formulation_is_overtaken_by_the_next(monkeypatch):
                "it finished first" in im.method for im in ims)
     assert all(step.endswith(("-groebner", "-basis", "-lazard"))
                for step in report.timings["runs"] if re.search(r"-point\d", step))
+
+
+@pytest.mark.parametrize("multiplicity", ["delta-adic", "modular"])
+@pytest.mark.parametrize("spec, value", [(SLOT, 4), (ORDER3, 3)], ids=["order-4", "order-3"])
+def test_the_slot_contacts_by_the_delta_adic_routes(spec, value, multiplicity):
+    """The independent routes (the delta-adic basis, exactly or modulo two primes then
+    confirmed) give the hand values at the slots' real points too."""
+    report = analyze_json(spec, multiplicity=multiplicity)
+    ims = [i for p in report["singular_points"] if p["real"]
+           for i in p["intersection_multiplicities"]]
+    assert [i["value"] for i in ims] == [value, value]
+    assert all("delta-adic" in i["method"] for i in ims)
+    if multiplicity == "modular":
+        assert all(i["confirmed"] for i in ims)
