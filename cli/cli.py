@@ -15,7 +15,7 @@ from pathlib import Path
 import click
 
 from . import __version__
-from .errors import (EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, BadOption,
+from .errors import (EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, BadOption,
                      MmodeError, SingularNotFound, SpecError)
 
 

@@ -277,7 +277,7 @@ def real_lines(component: dict, variables, field_degree: int, point_real: bool):
     form = _binary_form(polys, len(variables))
     if form is None or form.degree() != component["degree"]:
         return None
-    (u, v), k = sorted(form.variables_used()), component["degree"]
+    (u, _), k = sorted(form.variables_used()), component["degree"]
     # f(t, 1): the lines through (t, 1); v = 0 is one more line when f(1, 0) = 0.
     coeffs = [Fraction(0)] * (k + 1)
     for e, c in form.terms.items():

@@ -66,7 +66,6 @@ def sample_real_modes(a: Analysis) -> Analysis:
             and m.real_motion is not False and m.real_points is not False]
     if not todo:
         return a
-    n = len(a.names)
     deadline = a.deadline(min(a.options.timeout, SAMPLE_SECONDS))
     coordinates = _coordinates(a)
     singular = _real_singular_points(a)
