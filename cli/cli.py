@@ -142,19 +142,37 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
     def work():
         name = "<stdin>" if str(result) == "-" else str(result)
         try:
-            text = sys.stdin.read() if name == "<stdin>" else Path(result).read_text("utf-8")
-            data = json.loads(text)
+            raw = (sys.stdin.buffer.read(MAX_REPORT_BYTES + 1) if name == "<stdin>"
+                   else Path(result).open("rb").read(MAX_REPORT_BYTES + 1))
+            if len(raw) > MAX_REPORT_BYTES:
+                raise BadOption(f"{name}: larger than {MAX_REPORT_BYTES >> 20} MiB: no "
+                                "report mmode writes is that large")
+            data = json.loads(raw.decode("utf-8"), parse_constant=_no_constant)
         except OSError as e:
             raise BadOption(f"{name}: cannot read it: {e.strerror}") from None
         except (UnicodeDecodeError, ValueError) as e:
             raise BadOption(f"{name}: not JSON ({e})") from None
+        except RecursionError:
+            raise BadOption(f"{name}: not a report: nested too deeply") from None
         loaded = Report.from_json(data, name)
-        out.write(OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded))
+        try:
+            text = OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded)
+        except Exception as e:  # noqa: BLE001 - a crafted report that from_json let by
+            raise BadOption(f"{name}: not a report mmode can show ({type(e).__name__}: "
+                            f"{e})") from None
+        out.write(text)
         if plots_dir is not None:
             _write_plots(loaded.to_json(), plots_dir)
         return EXIT_OK
 
     return at_the_boundary(_writing(work))
+
+
+MAX_REPORT_BYTES = 64 << 20
+
+
+def _no_constant(name: str):
+    raise ValueError(f"{name} is no number a report holds")
 
 
 def _write_plots(data: dict, plots_dir) -> None:

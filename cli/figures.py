@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import io
 import math
+import warnings
 from pathlib import Path
 
 from .drawing import angle_names, parse_expression
@@ -17,6 +18,8 @@ from .errors import BadOption
 COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
            "#e377c2", "#17becf", "#bcbd22", "#7f7f7f")
 TANGENTIAL = "#e6550d"
+MAX_SAMPLES_DRAWN = 400  # per mode: what the sampling stage makes at most
+MAX_LINKAGE_FIGURES = 24  # a crafted report with thousands of modes must not take minutes
 TRANSVERSAL = "#636363"
 
 
@@ -30,6 +33,8 @@ def _matplotlib():
         import matplotlib
     except ImportError:
         raise BadOption("the plots need matplotlib: pip install 'mmode[plot]'") from None
+    # Names from a spec are text, never TeX: "$\sqrt{$" in a name crashed the figures.
+    matplotlib.rcParams["text.parse_math"] = False
     from matplotlib.figure import Figure
     return matplotlib, Figure
 
@@ -39,7 +44,9 @@ def _svg(fig) -> str:
     out = io.StringIO()
     # Text stays text (small, selectable); fixed ids and no date: the same report
     # gives the same file.
-    with matplotlib.rc_context({"svg.fonttype": "none", "svg.hashsalt": "mmode"}):
+    with matplotlib.rc_context({"svg.fonttype": "none", "svg.hashsalt": "mmode"}), \
+            warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # e.g. "tight layout not applied": nothing to say
         fig.savefig(out, format="svg", metadata={"Date": None})
     return out.getvalue()
 
@@ -100,8 +107,11 @@ def _mode_fig(report: dict, projection=None):
     fig = Figure(figsize=(6.4, 5.2))
     ax = fig.add_subplot()
     shown = [m for m in report["modes"] if m.get("real_samples")]
+    # Modes that move in the reals but got no sample are said, never silently left out.
+    missing = [m["id"] for m in report["modes"] if m.get("real_motion") and
+               m.get("dimension") in (1, 2) and not m.get("real_samples")]
     for k, mode in enumerate(shown):
-        samples = mode["real_samples"]
+        samples = mode["real_samples"][:MAX_SAMPLES_DRAWN]
         surface = mode["dimension"] == 2
         # larger underneath: a mode that a later one covers in this projection shows
         # as a ring around it
@@ -140,6 +150,10 @@ def _mode_fig(report: dict, projection=None):
     if not shown:
         ax.text(0.5, 0.5, "no sampled real curve or surface mode to show", ha="center",
                 transform=ax.transAxes)
+    if missing:
+        ax.text(0.0, -0.16, "not drawn (no real point sampled, though the mode moves in "
+                "the reals): " + ", ".join(f"V{m}" for m in missing), fontsize=8,
+                color="crimson", transform=ax.transAxes)
     if ax.get_legend_handles_labels()[0]:
         legend = ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=9,
                            frameon=False)
@@ -374,7 +388,7 @@ def _linkage_figs(report: dict) -> list[tuple[str, object]]:
     limits = ((min(xs) - pad, max(xs) + pad), (min(ys) - pad, max(ys) + pad))
     return [(label, _linkage_fig(drawing, configuration, label,
                                  "black" if mode is None else mode_colour(mode), limits))
-            for label, configuration, mode in poses]
+            for label, configuration, mode in poses[:MAX_LINKAGE_FIGURES]]
 
 
 def linkage_figures(report: dict) -> list[tuple[str, str]]:

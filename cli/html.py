@@ -96,7 +96,12 @@ def write_plots(data: dict, folder: Path) -> tuple[list[Path], str | None]:
         why = ("this mmode has no figures module" if e.name == "mmode.figures" else
                f"{e} (the figures need matplotlib: pip install 'mmode[plot]')")
         return [], why
-    written = write(data, folder)
+    try:
+        written = write(data, folder)
+    except OSError:
+        raise  # the folder: bad input, said by the CLI
+    except Exception as e:  # noqa: BLE001 - a picture is never worth the report
+        return [], f"the figures could not be drawn ({type(e).__name__}: {e})"
     return written, None if written else "nothing to draw"
 
 

@@ -152,7 +152,11 @@ def summary(report: Report) -> list[str]:
         out.append("Tangential meetings, where the mechanism can change mode smoothly: "
                    + "; ".join(f"{pair} at {_ids(at)}" for pair, at in places.items()) + ".")
     undecided = [e["at"] for e in graph["edges"] if e["tangential"] is None]
-    if not tangential and any(e["tangential"] is False for e in graph["edges"]):
+    if graph["edges"] and all(e["real"] is False for e in graph["edges"]):
+        out.append("The modes meet only at complex points: the real mechanism cannot pass "
+                   "from one mode to another.")
+    elif not tangential and any(e["tangential"] is False and e["real"] is not False
+                                for e in graph["edges"]):
         out.append(f"No {'determined' if undecided else 'real'} meeting is tangential: to "
                    "change mode the mechanism must pass through a meeting point where the "
                    "modes cross.")
@@ -563,6 +567,8 @@ def mermaid(report: Report) -> list[str]:
         value = "?" if e["value"] is None else e["value"]
         link = {True: "===", False: "---"}.get(e["tangential"], "-.-")
         how = {True: ", tangential", False: ""}.get(e["tangential"], "")
+        if e["real"] is False:  # no configuration of the real mechanism
+            link, how = "-.-", how + ", complex"
         lines.append(f'  {e["modes"][0]} {link}|"{e["at"]}: i = {value}{how}"| {e["modes"][1]}')
     return lines + ["```"]
 

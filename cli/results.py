@@ -154,11 +154,75 @@ class Report:
         if data["schema_version"] != SCHEMA_VERSION:
             raise BadOption(f"{name}: schema_version {data['schema_version']!r}, this "
                             f"mmode reads version {SCHEMA_VERSION}")
+        bad = _foreign_text(data)
+        if bad:
+            raise BadOption(f"{name}: not an mmode analysis report: {bad} holds characters "
+                            "mmode never writes there")
+        bad = _foreign_shape(data)
+        if bad:
+            raise BadOption(f"{name}: not a complete mmode analysis report ({bad}: not a "
+                            "list of text of the length mmode writes)")
         try:
-            return _report_from(data)
-        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            report = _report_from(data)
+            report.to_json()  # the derived keys (transition graph, angles) must compute
+            return report
+        except (KeyError, TypeError, ValueError, AttributeError, IndexError,
+                RecursionError) as e:
             raise BadOption(f"{name}: not a complete mmode analysis report "
                             f"({type(e).__name__}: {e})") from None
+
+
+# Text a person typed into the spec: escaped by every formatter where it is printed.
+_FREE_TEXT = {("mechanism", "name"), ("mechanism", "source"), ("mechanism", "description"),
+              ("mechanism", "file"), ("message",), ("not_computed",), ("singular", "path")}
+# What no value mmode computes contains: markup (<, &, `, |), and what would drive a
+# terminal (controls, bidi and other invisible characters: str.isprintable).
+_MARKUP = set("<&`|")
+
+
+def _foreign_text(data, path=()) -> str | None:
+    """The key path of the first string a report made by mmode could not hold (a
+    crafted RESULT.json is data from anywhere), or None."""
+    if isinstance(data, dict):
+        for k, v in data.items():
+            if not isinstance(k, str) or not k.isprintable() or _MARKUP & set(k):
+                return ".".join(map(str, path + (k,)))
+            found = _foreign_text(v, path + (k,))
+            if found:
+                return found
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            found = _foreign_text(v, path + (i,))
+            if found:
+                return found
+    elif isinstance(data, str):
+        keys = tuple(k for k in path if isinstance(k, str))
+        if keys[:2] in _FREE_TEXT or keys[:1] in _FREE_TEXT:
+            return None  # the formatters escape it
+        if not data.isprintable() or _MARKUP & set(data):
+            return ".".join(map(str, path))
+    return None
+
+
+def _foreign_shape(data: dict) -> str | None:
+    """The first of the lists every report has that is not a list of text of the right
+    length (a crafted report formatted character by character otherwise)."""
+    def texts(value, length=None):
+        return isinstance(value, list) and all(isinstance(v, str) for v in value) and \
+            (length is None or len(value) == length)
+    variables = data.get("variables")
+    if not texts(variables):
+        return "variables"
+    for k, mode in enumerate(data.get("modes") or []):
+        if not isinstance(mode, dict) or not texts(mode.get("generators")):
+            return f"modes.{k}.generators"
+    for k, point in enumerate(data.get("singular_points") or []):
+        if not isinstance(point, dict):
+            return f"singular_points.{k}"
+        for key in ("coordinates", "numeric"):
+            if not texts(point.get(key), len(variables)):
+                return f"singular_points.{k}.{key}"
+    return None
 
 
 def _known(cls, data: dict) -> dict:
@@ -353,14 +417,15 @@ def transition_graph(report: Report) -> dict:
              for m in report.modes]
     edges, seen = [], set()
 
-    def add(pair, at, im):
+    def add(pair, at, im, real):
         key = (tuple(pair), at)
         if key in seen:
             return
         seen.add(key)
+        # real: whether the meeting point is a real configuration (None along a part)
         edges.append({"modes": [f"V{pair[0]}", f"V{pair[1]}"], "at": at,
                       "value": im.value if im else None,
-                      "tangential": im.tangential if im else None})
+                      "tangential": im.tangential if im else None, "real": real})
 
     generic = {p.generic_point_of: p for p in report.singular_points if p.generic_point_of}
     for k, part in enumerate(report.singular_set, start=1):
@@ -369,14 +434,14 @@ def transition_graph(report: Report) -> dict:
         pairs = list(found) + [tuple(sorted((int(a), int(b))))
                                for s in part.sources for a, b in _MEET.findall(s)]
         for pair in pairs:
-            add(pair, f"S{k}", found.get(pair))
+            add(pair, f"S{k}", found.get(pair), None)
     for p in report.singular_points:
         if p.generic_point_of:
             continue
         found = {tuple(im.modes): im for im in p.intersection_multiplicities}
         pairs = list(found) + [(a, b) for i, a in enumerate(p.modes) for b in p.modes[i + 1:]]
         for pair in pairs:
-            add(pair, p.id, found.get(tuple(pair)))
+            add(pair, p.id, found.get(tuple(pair)), p.real)
     return {"nodes": nodes, "edges": edges}
 
 

@@ -18,6 +18,7 @@ from mmode.singular import find_singular  # noqa: E402
 from mmode.spec import load_spec, parse_spec_text  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
+FOUR_BAR_SPEC = ROOT / "mechanisms" / "four-bar-equal-links.yaml"
 MECHANISMS = ROOT / "mechanisms"
 SQRT3_2 = math.sqrt(3) / 2
 
@@ -270,3 +271,17 @@ def test_planar_linkages_are_drawn_from_their_bodies():
 def test_the_paper_mechanisms_have_drawings():
     for stem in ("four-bar-equal-links", "slider-crank-two-circles"):
         assert mechanism_json(load_spec(MECHANISMS / f"{stem}.yaml"))["drawing"]["links"]
+
+
+@pytest.mark.singular
+def test_a_name_that_looks_like_tex_is_drawn_as_text(tmp_path):
+    import subprocess
+    import sys
+    spec = tmp_path / "spec.yaml"
+    spec.write_text(FOUR_BAR_SPEC.read_text().replace(
+        "name: 4-bar linkage with equal links", "name: 'costs $\\\\sqrt{$ x'"))
+    r = subprocess.run([sys.executable, "-m", "mmode", "analyze", str(spec), "--plots",
+                        str(tmp_path / "plots"), "--format", "json"], capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "costs $" in (tmp_path / "plots" / "modes.svg").read_text()  # as text

@@ -454,3 +454,49 @@ def test_the_summary_of_modes_meeting_along_surfaces():
     assert "Tangential or transversal: not determined at S1" in text
     assert "No determined meeting is tangential" in text  # V1-V2 at q1: transversal
 
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda d: d["modes"][0]["generators"].__setitem__(0, "x\x1b]0;PWNED\x07"),
+     "modes.0.generators.0 holds characters mmode never writes there"),
+    (lambda d: d["singular_points"][0].__setitem__("id", "<script>alert(1)</script>"),
+     "singular_points.0.id holds characters mmode never writes there"),
+    (lambda d: d["modes"][0].__setitem__("generators", "not a list"),
+     None),  # a type mmode never writes: one line, exit 2
+])
+def test_a_crafted_report_is_refused_in_one_line(tmp_path, change, message):
+    data = json.loads((REPORTS / "four-bar-equal-links.json").read_text())
+    change(data)
+    path = tmp_path / "crafted.json"
+    path.write_text(json.dumps(data))
+    for fmt in ("terminal", "markdown", "html"):
+        r = mmode("report", str(path), "--format", fmt)
+        assert r.returncode == 2, (fmt, r.stderr)
+        assert r.stderr.count("\n") == 1 and r.stderr.startswith(f"mmode: {path}: ")
+        if message:
+            assert r.stderr == f"mmode: {path}: not an mmode analysis report: {message}\n"
+
+
+def test_nan_and_deep_nesting_are_no_report(tmp_path):
+    nan = tmp_path / "nan.json"
+    nan.write_text('{"schema_version": 1, "modes": [], "x": NaN}')
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 100000 + "]" * 100000)
+    r = mmode("report", str(nan))
+    assert (r.returncode, r.stderr) == (2, f"mmode: {nan}: not JSON (NaN is no number a "
+                                           "report holds)\n")
+    r = mmode("report", str(deep))
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+
+
+def test_meetings_at_complex_points_are_no_real_transitions():
+    from mmode.results import transition_graph
+    report = recorded("slider-crank-two-circles")
+    for point in report.singular_points:
+        point.real = False  # as if the circles touched at complex points only
+    edges = transition_graph(report)["edges"]
+    assert edges and all(e["real"] is False and e["tangential"] for e in edges)
+    text = TerminalFormatter().format(report)
+    assert "The modes meet only at complex points: the real mechanism cannot pass from " \
+           "one mode to another." in text
+    assert "Tangential meetings, where the mechanism can change mode smoothly" not in text
