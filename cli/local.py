@@ -23,7 +23,7 @@ from fractions import Fraction
 from typing import TYPE_CHECKING
 
 from . import numberfield as nf
-from .errors import ResourceLimit, SingularFailed
+from .errors import ResourceLimit, SingularFailed, SingularTimeout
 from .polynomials import Poly, format_poly, to_singular
 from .results import Component, IntersectionMultiplicity, TangentCone
 from .singular import RunResult, cpu_count
@@ -122,8 +122,9 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
     """Run [(step, script thunk)] for the same points: the first ``together`` at once
     (the cores there are to spare), each next one after another slice while none has
     finished, all within the first's time limit.  Returns (index, outcome): the first
-    RunResult; else, once every run started has ended, the time limit's
-    run stopped by a limit that printed the most (they share the limit), or if all runs
+    RunResult; else, once every run started has ended, the run stopped by a limit that
+    printed the most (a time limit ends the race: they share it; out of memory is one
+    process's, so the next formulation starts), or if all runs
     failed, the first one's error.  A failing run lets the next one start at once.
     ``stop`` (set by the caller when it is done or gone) kills every run still going."""
     inner = threading.Event()
@@ -156,7 +157,9 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
         with done:
             while True:
                 winner = next((k for k, r in outcomes.items() if isinstance(r, RunResult)), None)
-                timeouts = [k for k, r in outcomes.items() if isinstance(r, ResourceLimit)]
+                # a time limit is shared by all (their deadline); out of memory is one
+                # process's: the next formulation still gets its chance
+                timeouts = [k for k, r in outcomes.items() if isinstance(r, SingularTimeout)]
                 ended = len(outcomes) == len(threads)
                 if winner is not None or (ended and (timeouts or len(threads) == len(runs)
                                                      or inner.is_set())):
@@ -171,8 +174,9 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
                     done.wait(due if len(threads) < len(runs) else None)
         if winner is not None:
             return winner, outcomes[winner]
-        if timeouts:
-            k = max(timeouts, key=lambda t: len(outcomes[t].values))
+        limited = [k for k, r in outcomes.items() if isinstance(r, ResourceLimit)]
+        if limited:
+            k = max(limited, key=lambda t: len(outcomes[t].values))
             return k, outcomes[k]
         return 0, outcomes[0]
     finally:

@@ -50,7 +50,8 @@ def test_exchanged_points_get_the_same_results_and_neither_stalls(spec):
     for point in real.values():
         for im in point["intersection_multiplicities"]:
             assert "local steps from the input equations" in im["method"]
-            assert "the first to finish" not in im["method"]
+            assert "Mora's algorithm" in im["method"]  # not Lazard's, the fourth
+            assert "raced against" not in im["method"]  # no other had to join
 
 
 FORMULATIONS = local.formulations
@@ -64,24 +65,35 @@ def _analysis_of(spec):
     return a
 
 
-def _rotated(k):
-    return lambda a: (lambda forms: forms[k:] + forms[:k])(FORMULATIONS(a))
-
-
 @pytest.mark.parametrize("spec", [
-    SLOT, ROOT / "tests" / "golden" / "cusp-and-tangent-circle" / "spec.yaml",
+    pytest.param(SLOT, marks=pytest.mark.slow),  # one formulation stalls for its 20 s
+    ROOT / "tests" / "golden" / "cusp-and-tangent-circle" / "spec.yaml",
     ROOT / "tests" / "golden" / "cone-and-curve-tangent-to-a-ruling" / "spec.yaml",
     ROOT / "tests" / "golden" / "cone-surface-and-tangent-curve-at-sqrt2" / "spec.yaml"],
     ids=lambda p: p.parent.name if p.name == "spec.yaml" else p.stem)
 def test_every_formulation_gives_the_same_results(spec, monkeypatch):
-    results = []
+    """Each formulation alone (no race), where it finishes within 20 s; the stalls
+    measured (issue 11): the Groebner bases in all variables at the slot's second point."""
+    results = {}
     for k in range(len(FORMULATIONS(_analysis_of(spec)))):
-        monkeypatch.setattr(local, "formulations", _rotated(k))
-        report = analyze_json(spec, keep_scripts=None)
+        monkeypatch.setattr(local, "formulations", _alone(k))
+        report = analyze_json(spec, partial_ok=True, keep_scripts=None, timeout=20)
         points = sorted(report["singular_points"], key=lambda p: p["numeric"])
-        results.append([(p["numeric"], _facts(p), p["tangent_cone"]["generators"])
-                        for p in points])
-    assert results[0] == results[1] == results[2]
+        done = [p for p in points if p["tangent_cone"] is not None]
+        results[k] = {tuple(p["numeric"]): (_facts(p), p["tangent_cone"]["generators"])
+                      for p in done}
+    reference = max(results.values(), key=len)
+    assert reference and all(len(r) >= len(reference) - 1 for r in results.values())
+    for k, r in results.items():  # every point a formulation finished agrees
+        assert all(reference[q] == facts for q, facts in r.items()), k
+
+
+def _rotated(k):
+    return lambda a: (lambda forms: forms[k:] + forms[:k])(FORMULATIONS(a))
+
+
+def _alone(k):
+    return lambda a: [dict(FORMULATIONS(a)[k], place=0)]
 
 
 def test_the_stall_of_issue_11_is_overtaken(monkeypatch):

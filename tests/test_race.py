@@ -7,7 +7,7 @@ import time
 import pytest
 
 from mmode import local
-from mmode.errors import SingularFailed, SingularTimeout
+from mmode.errors import SingularFailed, SingularOutOfMemory, SingularTimeout
 from mmode.singular import Cancelled, RunResult
 
 
@@ -27,6 +27,8 @@ def _runner(behaviour, started):
             return RunResult(step, {"by": step}, seconds)
         if outcome == "timeout":
             raise SingularTimeout(step, timeout, {"by": step, "n": "1"} if step == "b" else {})
+        if outcome == "oom":
+            raise SingularOutOfMemory(step, 64 << 20, {"by": step})
         raise SingularFailed(step, "stand-in failure")
     return run
 
@@ -90,3 +92,15 @@ def test_a_first_run_that_hits_the_limit_at_once_starts_no_other():
     k, error = local.race(run, None, [("a", str), ("b", str)], timeout=10, keep_dir=None,
                           stop=threading.Event())
     assert k == 0 and isinstance(error, SingularTimeout) and started == ["a"]
+
+
+def test_a_run_out_of_memory_lets_the_next_formulation_start():
+    # the memory limit is each process's own, unlike the time limit they share
+    (k, result), started = _race({"a": (0.05, "oom"), "b": (0.05, "ok")})
+    assert k == 1 and result.values == {"by": "b"}
+    assert started["b"] < 5  # at once, not after the time limit (generous: a hang guard)
+
+
+def test_when_every_run_runs_out_of_memory_the_one_that_printed_most_is_kept():
+    (k, result), _ = _race({"a": (0.01, "oom"), "b": (0.01, "oom")})
+    assert isinstance(result, SingularOutOfMemory)
