@@ -225,14 +225,7 @@ def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     if on_start is not None:
         on_start(proc)
-    try:
-        stdout, stderr = proc.communicate()
-    except BaseException:
-        processes.kill_group(proc)
-        proc.communicate()
-        raise
-    finally:
-        processes.forget(proc)
+    stdout, stderr = processes.communicate(proc)
     seconds = time.monotonic() - start
     lines = [line[len("mmode: "):] if line.startswith("mmode: ") else line
              for line in stderr.splitlines() if not line.startswith("mmode: keeping")]

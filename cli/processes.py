@@ -186,6 +186,19 @@ def kill_group(proc: subprocess.Popen, grace: float = 1.0) -> None:
     forget(proc)
 
 
+def communicate(proc: subprocess.Popen):
+    """proc.communicate() to its end; if anything interrupts the wait (Ctrl-C, a
+    signal), the process group is killed before the interruption goes on."""
+    try:
+        return proc.communicate()
+    except BaseException:
+        kill_group(proc)
+        proc.communicate()
+        raise
+    finally:
+        forget(proc)
+
+
 def kill_all(grace: float = 0.0) -> None:
     """Kill every process group mmode started and has not seen end: SIGKILL, or with
     ``grace`` SIGTERM first and SIGKILL to those still there after ``grace`` seconds
