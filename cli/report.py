@@ -129,10 +129,12 @@ def summary(report: Report) -> list[str]:
             p = points.get(e["at"])
             place = (f"along the {report.singular_set[int(e['at'][1:]) - 1].dimension}-"
                      f"dimensional part {e['at']} of the singular set" if e["at"].startswith("S")
-                     else e["at"] + ("" if p is None or p.real else " (complex)"))
+                     else e["at"])
             how = {True: f"tangential, i = {e['value']}",
                    False: f"transversal, i = {e['value']}"}.get(e["tangential"], "")
-            where.append(place + (f" ({how})" if how else ""))
+            notes = ", ".join(filter(None, [
+                "" if e["at"].startswith("S") or p is None or p.real else "complex", how]))
+            where.append(place + (f" ({notes})" if notes else ""))
         at = [w for w in where if not w.startswith("along")]
         along = [w for w in where if w.startswith("along")]
         dof = {f"V{m.id}": m.dimension for m in modes}
@@ -315,7 +317,7 @@ class _TextFormatter(Formatter):
                     out.append(f"  real = {word}: {meaning}")
             for m in report.modes:
                 held = held_constant(report, m)
-                if held:
+                if held and m.dimension > 0:  # a rigid assembly has no motion to keep it in
                     out.append(f"  V{m.id} keeps {held} throughout its motion")
             for m in report.modes:
                 for c in m.singular_locus:

@@ -500,3 +500,14 @@ def test_meetings_at_complex_points_are_no_real_transitions():
     assert "The modes meet only at complex points: the real mechanism cannot pass from " \
            "one mode to another." in text
     assert "Tangential meetings, where the mechanism can change mode smoothly" not in text
+    assert "q1.1 (complex, tangential, i = 2)" in text
+
+
+@pytest.mark.singular
+def test_a_rigid_assembly_is_not_said_to_keep_anything_throughout_its_motion(tmp_path):
+    spec = tmp_path / "spec.yaml"  # the unit circle, and the two isolated points (3, 0), (3, 1)
+    spec.write_text('name: t\nvariables: [x, y]\n'
+                    'equations: ["(x^2+y^2-1)*(x-3)", "y*(y-1)*(x^2+y^2-1)"]\n')
+    r = mmode("analyze", str(spec))
+    assert r.returncode == 0
+    assert "yes (rigid)" in r.stdout and "throughout its motion" not in r.stdout
