@@ -87,6 +87,10 @@ WIDE_HELP = ("Terminal report: never wrap the generators [default: wrapped to th
 @click.option("--plots", "plots_dir", type=click.Path(file_okay=False, path_type=Path),
               help="Also write the pictures (the modes' real points, the mode-transition "
                    "graph, the linkage) as SVG files into this folder.")
+@click.option("--plot-axes", metavar="A,B",
+              help="The two coordinates of the modes' plot: variables, or joint angles "
+                   "theta1, theta_crank, ... [default: the spec's drawing axes, else the "
+                   "first two angles, else the first two variables].")
 @click.option("--samples", is_flag=True,
               help="Sample the modes' real points for the pictures even without html or "
                    "--plots, so that 'mmode report' can draw them later (0.3-3 s more).")
@@ -94,8 +98,8 @@ WIDE_HELP = ("Terminal report: never wrap the generators [default: wrapped to th
 @click.option("--progress/--no-progress", default=None,
               help="Say on stderr which step runs and how long each took "
                    "[default: when stderr is a terminal].")
-def analyze(spec, output_format, wide, keep_scripts, plots_dir, samples, timeout, max_time,
-            memory_limit, singular_path, decomposition, multiplicity, progress):
+def analyze(spec, output_format, wide, keep_scripts, plots_dir, plot_axes, samples, timeout,
+            max_time, memory_limit, singular_path, decomposition, multiplicity, progress):
     """Analyse the mechanism in SPEC (a YAML file, or - for standard input): modes,
     singular points, tangent cones and intersection multiplicities.
 
@@ -108,7 +112,7 @@ def analyze(spec, output_format, wide, keep_scripts, plots_dir, samples, timeout
                          timeout=timeout, max_time=max_time, memory_limit=memory_limit,
                          singular_path=singular_path, decomposition=decomposition,
                          multiplicity=multiplicity, progress=progress, wide=wide,
-                         plots_dir=plots_dir, samples=samples))
+                         plots_dir=plots_dir, samples=samples, plot_axes=plot_axes))
 
 
 @cli.command()
@@ -122,17 +126,19 @@ def analyze(spec, output_format, wide, keep_scripts, plots_dir, samples, timeout
 @click.option("--plots", "plots_dir", type=click.Path(file_okay=False, path_type=Path),
               help="Also write the figures (modes, transition graph, linkages) as SVG "
                    "files into this folder.")
-def report(result, output_format, wide, scripts_dir, plots_dir):
+@click.option("--plot-axes", metavar="A,B",
+              help="The two coordinates of the modes' plot (see analyze --plot-axes).")
+def report(result, output_format, wide, scripts_dir, plots_dir, plot_axes):
     """Show a finished analysis again, from its JSON report (RESULT.json, or - for
     standard input), in any format: no Singular runs.
 
     Exit status: 0 done, 2 the file is not an mmode JSON report, 1 internal error."""
     sys.exit(run_report(result, output_format=output_format, wide=wide,
-                        scripts_dir=scripts_dir, plots_dir=plots_dir))
+                        scripts_dir=scripts_dir, plots_dir=plots_dir, plot_axes=plot_axes))
 
 
 def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None,
-               plots_dir=None, out=None) -> int:
+               plots_dir=None, out=None, plot_axes=None) -> int:
     """What `mmode report` does; returns the exit status."""
     import json
     from .report import OutputFormat
@@ -154,6 +160,8 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
             raise BadOption(f"{name}: not JSON ({e})") from None
         except RecursionError:
             raise BadOption(f"{name}: not a report: nested too deeply") from None
+        if plot_axes:
+            data = choose_plot_axes(data, plot_axes)
         loaded = Report.from_json(data, name)
         try:
             text = OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded)
@@ -173,6 +181,20 @@ MAX_REPORT_BYTES = 64 << 20
 
 def _no_constant(name: str):
     raise ValueError(f"{name} is no number a report holds")
+
+
+def choose_plot_axes(data: dict, plot_axes: str) -> dict:
+    """data with its plot's coordinates set to plot_axes ("A,B"), kept in the report as
+    mechanism.drawing.axes; BadOption for names that are no coordinate."""
+    from .figures import plot_axes as axes_of
+    names = [n.strip() for n in plot_axes.split(",")]
+    try:
+        axes_of(data, names)
+    except BadOption as e:
+        raise BadOption(f"--plot-axes: {e}") from None
+    mechanism = dict(data.get("mechanism") or {})
+    mechanism["drawing"] = dict(mechanism.get("drawing") or {}, axes=names)
+    return dict(data, mechanism=mechanism)
 
 
 def _write_plots(data: dict, plots_dir) -> None:
@@ -232,7 +254,7 @@ def at_the_boundary(work) -> int:
 def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
                 singular_path=None, decomposition="auto", out=None,
                 multiplicity="auto", progress=False, max_time=None, memory_limit=None,
-                wide=False, plots_dir=None, samples=False) -> int:
+                wide=False, plots_dir=None, samples=False, plot_axes=None) -> int:
     """What `mmode analyze` does; returns the exit status."""
     out = out or sys.stdout
     started = time.monotonic()
@@ -240,12 +262,13 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
         spec, out, started, output_format=output_format, keep_scripts=keep_scripts,
         timeout=timeout, singular_path=singular_path, decomposition=decomposition,
         multiplicity=multiplicity, progress=progress, max_time=max_time,
-        memory_limit=memory_limit, wide=wide, plots_dir=plots_dir, samples=samples)))
+        memory_limit=memory_limit, wide=wide, plots_dir=plots_dir, samples=samples,
+        plot_axes=plot_axes)))
 
 
 def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singular_path,
              decomposition, multiplicity, progress, max_time, memory_limit, wide, plots_dir,
-             samples) -> int:
+             samples, plot_axes) -> int:
     from .singular import WarmStarts, cpu_count, find_singular
     limit = parse_memory_limit(memory_limit, cpu_count())
     warm = None
@@ -271,6 +294,10 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
             mechanism = parse_spec_text(read_spec_stdin(), STDIN_NAME)
         else:
             mechanism = load_spec(spec)
+        if plot_axes:  # bad names are bad input before anything runs
+            choose_plot_axes({"variables": mechanism.variables,
+                              "mechanism": {"angles": [list(p) for p in mechanism.angles]}},
+                             plot_axes)
         keep_dir = keep_folder(keep_scripts, mechanism.path)  # bad input before exit 3
         if missing is not None:
             raise missing
@@ -281,6 +308,8 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
                           progress=_progress_line if progress else None,
                           pictures=samples or output_format == "html" or plots_dir is not None)
         report = run(mechanism, options)
+        if plot_axes:
+            report.mechanism = choose_plot_axes(report.to_json(), plot_axes)["mechanism"]
         out.write(OutputFormat(output_format).formatter(out, wide, keep_dir).format(report))
         if plots_dir is not None:
             _write_plots(report.to_json(), plots_dir)

@@ -14,7 +14,7 @@ from pathlib import Path
 from .drawing import angle_names, parse_expression
 from .errors import BadOption
 
-# One colour per mode, V1 always the first: the tables use the same (mode_colour).
+# One colour per mode, V1 always the first (mode_colour); they repeat after ten.
 COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
            "#e377c2", "#17becf", "#bcbd22", "#7f7f7f")
 TANGENTIAL = "#e6550d"

@@ -285,3 +285,20 @@ def test_a_name_that_looks_like_tex_is_drawn_as_text(tmp_path):
                        text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert "costs $" in (tmp_path / "plots" / "modes.svg").read_text()  # as text
+
+
+def test_the_plot_axes_are_chosen_on_the_command_line(tmp_path):
+    import subprocess
+    import sys
+    report = ROOT / "tests" / "fixtures" / "reports" / "four-bar-equal-links.json"
+    r = subprocess.run([sys.executable, "-m", "mmode", "report", str(report), "--plots",
+                        str(tmp_path / "p"), "--plot-axes", "theta1,theta3"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "θ3 = atan2(s3, c3) (degrees)" in (tmp_path / "p" / "modes.svg").read_text()
+    r = subprocess.run([sys.executable, "-m", "mmode", "report", str(report),
+                        "--plot-axes", "theta1,nope"], capture_output=True, text=True,
+                       timeout=300)
+    assert (r.returncode, r.stderr) == (2, "mmode: --plot-axes: 'nope' is not a coordinate "
+                                           "of the plot: give a variable (c1, s1, c2, s2, "
+                                           "c3, s3) or an angle (theta1, theta2, theta3)\n")
