@@ -419,6 +419,18 @@ def dask_options(command):
     return command
 
 
+def batch_options(*, jobs, cache_dir, no_cache, memory_limit, **given):
+    """The BatchOptions of batch, check and sweep: a bad --memory-limit is said before
+    any run; jobs default to the cores; the cache to its folder unless --no-cache."""
+    from .batch import BatchOptions, default_cache_dir
+    from .singular import cpu_count
+    if memory_limit is not None:
+        parse_memory_limit(memory_limit, 1)
+    return BatchOptions(memory_limit=memory_limit, jobs=jobs or cpu_count(),
+                        cache_dir=None if no_cache else (cache_dir or default_cache_dir()),
+                        **given)
+
+
 def batch_runner(*, scheduler, cluster, retries, jobs, cache_dir):
     """run_batch, or its Dask twin: a function (specs, options, progress) -> results."""
     from .batch import run_batch
@@ -466,28 +478,22 @@ def run_batch_command(specs, *, check=False, jobs=None, out_dir=None, cache_dir=
                       max_time=None, memory_limit=None, singular_path=None,
                       decomposition="auto", multiplicity="auto", out=None, err=None) -> int:
     """What `mmode batch` and `mmode check` do; returns the exit status."""
-    from .batch import (BatchOptions, check_out_names, default_cache_dir, exit_status,
-                        find_specs)
+    from .batch import check_out_names, exit_status, find_specs
     from .batch_output import Progress, as_json, table, write_junit
-    from .singular import cpu_count
     out = out or sys.stdout
 
     def work():
         files = find_specs(specs)
         if not files:
             raise BadOption("no spec files (*.yaml, *.yml) in " + ", ".join(map(str, specs)))
-        if memory_limit is not None:
-            parse_memory_limit(memory_limit, 1)  # a bad size is said before any run
         run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
                            cache_dir=cache_dir)
         if out_dir:
             check_out_names(files)
-        options = BatchOptions(
-            timeout=timeout, max_time=max_time, memory_limit=memory_limit,
-            decomposition=decomposition, multiplicity=multiplicity,
-            singular_path=singular_path, jobs=jobs or cpu_count(),
-            cache_dir=None if no_cache else (cache_dir or default_cache_dir()),
-            out_dir=out_dir, check=check)
+        options = batch_options(timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+                                decomposition=decomposition, multiplicity=multiplicity,
+                                singular_path=singular_path, jobs=jobs, cache_dir=cache_dir,
+                                no_cache=no_cache, out_dir=out_dir, check=check)
         results = run(files, options, Progress(len(files), quiet=quiet, stream=err))
         out.write(as_json(results) if output_format == "json" else table(results))
         if junit:
@@ -553,23 +559,19 @@ def run_sweep_command(spec, *, plot_file=None, specs_dir=None, jobs=None, cache_
                       cluster=None, retries=None, out=None, err=None) -> int:
     """What `mmode sweep` does; returns the exit status."""
     import tempfile
-    from .batch import BatchOptions, default_cache_dir, exit_status
+    from .batch import exit_status
     from .batch_output import Progress
-    from .singular import cpu_count
     from .sweep import load_sweep, grid, plot, run_sweep, sweep_json, sweep_table
     out = out or sys.stdout
 
     def work():
         _, axes = load_sweep(spec)  # a bad sweep is said before anything runs
-        if memory_limit is not None:
-            parse_memory_limit(memory_limit, 1)
         run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
                            cache_dir=cache_dir)
-        options = BatchOptions(
-            timeout=timeout, max_time=max_time, memory_limit=memory_limit,
-            decomposition=decomposition, multiplicity=multiplicity,
-            singular_path=singular_path, jobs=jobs or cpu_count(),
-            cache_dir=None if no_cache else (cache_dir or default_cache_dir()))
+        options = batch_options(timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+                                decomposition=decomposition, multiplicity=multiplicity,
+                                singular_path=singular_path, jobs=jobs, cache_dir=cache_dir,
+                                no_cache=no_cache)
         progress = Progress(len(grid(axes)), quiet=quiet, stream=err)
         with tempfile.TemporaryDirectory(prefix="mmode-sweep-") as scratch:
             axes, points = run_sweep(spec, options, Path(specs_dir or scratch), progress,

@@ -70,14 +70,18 @@ def svg_data_uri(svg: str) -> str:
     return "data:image/svg+xml;base64," + base64.b64encode(svg.encode("utf-8")).decode("ascii")
 
 
+def _why_no_figures(e: ImportError) -> str:
+    return ("this mmode has no figures module" if e.name == "mmode.figures" else
+            f"{e} (the figures need matplotlib: pip install 'mmode[plot]')")
+
+
 def draw_figures(data: dict) -> dict:
     """The SVG figures of :mod:`mmode.figures` (another module; absent: none drawn)."""
     try:
         from .figures import linkage_figures, mode_figure, transition_graph_figure
     except ImportError as e:
-        why = ("this mmode has no figures module" if e.name == "mmode.figures" else
-               f"{e} (the figures need matplotlib: pip install 'mmode[plot]')")
-        return {"modes": None, "graph": None, "linkages": [], "note": f"no figures: {why}"}
+        return {"modes": None, "graph": None, "linkages": [],
+                "note": f"no figures: {_why_no_figures(e)}"}
     try:
         return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
                 "linkages": list(linkage_figures(data)), "note": None}
@@ -93,9 +97,7 @@ def write_plots(data: dict, folder: Path) -> tuple[list[Path], str | None]:
     try:
         from .figures import write_plots as write
     except ImportError as e:
-        why = ("this mmode has no figures module" if e.name == "mmode.figures" else
-               f"{e} (the figures need matplotlib: pip install 'mmode[plot]')")
-        return [], why
+        return [], _why_no_figures(e)
     try:
         written = write(data, folder)
     except OSError:

@@ -22,6 +22,7 @@ import yaml
 
 from .batch import BatchOptions, SpecResult, run_batch, summary_of
 from .errors import BadOption, SpecError
+from .polynomials import fraction_text
 from .report import printable
 
 MAX_COMBINATIONS = 400
@@ -58,8 +59,7 @@ class SweepPoint:
         return (tuple(facts["dof"]), facts["singular_points"], tuple(ims))
 
 
-def _text(value: Fraction) -> str:
-    return str(value.numerator) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
+_text = fraction_text  # parameter values as the spec writes them: 5/4, -3
 
 
 def _rational(node, filename: str, key: str) -> Fraction:
