@@ -30,10 +30,12 @@ import sys
 import time
 from pathlib import Path
 
-from mmode import analysis as pipeline
 from mmode import local
-from mmode.analysis import Analysis, Options, analyze, decompose, find_points
+from mmode.analysis import Options, analyze
+from mmode.context import Context, Stopped
+from mmode.decompose import decompose
 from mmode.errors import SingularTimeout
+from mmode.points import find_points, poly_in_a
 from mmode.polynomials import to_singular
 from mmode.singular import find_singular, run_singular
 from mmode.spec import load_spec
@@ -74,19 +76,26 @@ def time_mmode(spec, runs, timeout):
 INSTALLED_ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 
 
-def _literal_hs_script(a: Analysis, orbit, i, j, kmax) -> str:
+def _up_to_points(spec, options):
+    """The decompose and find_points stages alone: (context, decomposition, points)."""
+    ctx = Context(load_spec(spec), options)
+    dec = decompose(ctx)
+    return ctx, dec, find_points(ctx, dec)
+
+
+def _literal_hs_script(ctx: Context, dec, orbit, i, j, kmax) -> str:
     """The paper's route: std(J + delta^k) for k = 1..kmax in the doubled ring."""
-    n = len(a.names)
-    minpoly = to_singular(_poly_in_a(orbit.minpoly), ["a"]) if len(orbit.minpoly) > 2 else None
-    coords = [to_singular(_poly_in_a(g), ["a"]) for g in orbit.coordinates]
+    n = len(ctx.names)
+    minpoly = to_singular(poly_in_a(orbit.minpoly), ["a"]) if len(orbit.minpoly) > 2 else None
+    coords = [to_singular(poly_in_a(g), ["a"]) for g in orbit.coordinates]
     ring = (f"ring D = (0,a),(u(1..{n}),w(1..{n})),ds; minpoly = {minpoly};" if minpoly
             else f"ring D = 0,(u(1..{n}),w(1..{n})),ds;")
     first = ", ".join(f"u({k + 1})+w({k + 1})+({c})" for k, c in enumerate(coords))
     second = ", ".join(f"w({k + 1})+({c})" for k, c in enumerate(coords))
-    mode = lambda m: ", ".join(to_singular(p, a.names) for p in a.mode_ideals[m - 1]) or "0"
+    mode = lambda m: ", ".join(ctx.text(dec.modes[m - 1].ideal)) or "0"
     return "\n".join([
         'print("@@MMODE_BEGIN@@");',
-        f"ring R = 0,({','.join(a.names)}),dp;",
+        f"ring R = 0,({','.join(ctx.names)}),dp;",
         f"ideal M1 = {mode(i)}; ideal M2 = {mode(j)};",
         ring, "short = 0;",
         f"map f = R, {first}; map s = R, {second};",
@@ -99,35 +108,29 @@ def _literal_hs_script(a: Analysis, orbit, i, j, kmax) -> str:
         'print("@@MMODE_OK@@");', "quit;", ""])
 
 
-def _poly_in_a(coeffs):
-    from mmode.analysis import _poly_in_a as poly
-    return poly(coeffs)
-
-
 def time_literal(spec, bound):
     mech = load_spec(spec)
-    a = Analysis(mech, Options(find_singular(), algorithm="minAssGTZ", timeout=bound))
     out = {"decomposition": None, "singular_locus": None, "intersections": None,
            "multiplicities": None, "unfinished": []}
     try:
-        decompose(a)
-        find_points(a)
-    except SingularTimeout:
+        ctx, dec, pts = _up_to_points(spec, Options(find_singular(), algorithm="minAssGTZ",
+                                                    timeout=bound))
+    except (SingularTimeout, Stopped):
         out["unfinished"].append(f"minAssGTZ did not finish within {bound:g} s")
         return out
     for name in ("decomposition", "singular_locus", "intersections", "points"):
-        out[name] = a.stage_seconds.get(name)
+        out[name] = ctx.log.stage_seconds.get(name)
     total = 0.0
     # Which modes pass through each orbit is read from mmode's own analysis.
     report = analyze(mech, Options(find_singular(), timeout=bound))
-    for orbit_index, orbit in enumerate(a.orbits, start=1):
+    for orbit_index, orbit in enumerate(pts.orbits, start=1):
         point = next(p for p in report.singular_points if p.orbit == orbit_index)
         for im in point.intersection_multiplicities:
             i, j = im.modes
-            d = a.modes[i - 1].dimension + a.modes[j - 1].dimension
-            script = _literal_hs_script(a, orbit, i, j, d + 2)
+            d = dec.modes[i - 1].dimension + dec.modes[j - 1].dimension
+            script = _literal_hs_script(ctx, dec, orbit, i, j, d + 2)
             try:
-                r = run_singular(a.options.singular, script, step="literal", timeout=bound)
+                r = run_singular(ctx.options.singular, script, step="literal", timeout=bound)
                 total += sum(int(v) for k, v in r.values.items() if k.startswith("time.")) / 1000
             except SingularTimeout:
                 out["unfinished"].append(
@@ -138,7 +141,7 @@ def time_literal(spec, bound):
     # mmode's tangent-cone work (the paper does the same there), its H(k) runs.
     local = sum(t for step, t in report.timings["runs"].items() if "point" in step and
                 step != "02-points") - report.timings["stages"].get("multiplicities", 0)
-    out["whole"] = sum(a.timings.values()) + local + total
+    out["whole"] = sum(ctx.log.timings.values()) + local + total
     return out
 
 
@@ -146,24 +149,26 @@ def time_points(spec, runs, timeout):
     """Each singular point's local run alone (wall seconds of the Singular run, and the
     seconds Singular measured inside it), medians over runs; the ratio of the slowest
     point's run to the median point's."""
-    a = Analysis(load_spec(spec), Options(find_singular(), timeout=timeout))
     try:
-        decompose(a)
-        find_points(a)
-    except SingularTimeout:
+        ctx, dec, pts = _up_to_points(spec, Options(find_singular(), timeout=timeout))
+    except (SingularTimeout, Stopped):
         return {"points": {}, "ratio": None, "note": "the decomposition hit the time limit"}
-    pairs, contexts = local.point_contexts(a)
-    forms = local.formulations(a) if contexts else []
+    pairs = local.mode_pairs(dec)
+    contexts = [local.point_context(ctx, o, ctx.options.multiplicity) for o in pts.orbits]
+    forms = local.formulations(ctx, dec) if contexts else []
+
+    def script(step, points):
+        return local.local_script(ctx, dec, step, pairs, points)
     wall: dict[str, list[float]] = {}
     inside: dict[str, list[float]] = {}
     for _ in range(runs):
-        for k, orbit in enumerate(a.orbits):
+        for k, orbit in enumerate(pts.orbits):
             name = orbit.points[0].id.split(".")[0] if orbit.points else f"q{k + 1}"
             # The whole race for the point, as mmode runs a point alone (formulations
             # on the cores there are, then one more each slice).
             start = time.perf_counter()
-            for batch, values, error, form in pipeline._run_point_batches(
-                    a, pairs, contexts, [[k]], forms):
+            for batch, values, error, form in local.run_point_batches(
+                    ctx, script, contexts, [[k]], forms):
                 pass
             wall.setdefault(name, []).append(timeout if error else time.perf_counter() - start)
             inside.setdefault(name, []).append(sum(

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import click
 
-from .errors import (EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, BadOption,
+from .errors import (EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, EXIT_SINGULAR, BadOption,
                      MmodeError, SingularNotFound, SpecError)
 
 MAX_REPORT_BYTES = 64 << 20
@@ -207,6 +207,9 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
         out.write(OutputFormat(output_format).formatter(out, wide, keep_dir).format(report))
         if plots_dir is not None:
             _write_plots(report.to_json(), plots_dir)
+        if report.status == "failed":  # a Singular step failed: what finished is written
+            say(report.message)
+            return EXIT_SINGULAR
         if report.status != "ok":
             say(report.message)
             return EXIT_LIMIT

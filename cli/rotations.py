@@ -14,10 +14,8 @@ configurations (paired by their numeric values).
 
 from __future__ import annotations
 
-import functools
-
 from .errors import ResourceLimit, SingularFailed, SpecError
-from .polynomials import to_singular
+from .facts import OperationImages, frozen_map
 from .results import numeric_value
 
 STAGE_NAME = "operation modes (q and -q the same pose)"
@@ -36,30 +34,29 @@ def mechanism_rotations(mechanism) -> list[dict]:
             for group, added in zip(mechanism.rotations, mechanism.rotations_added)]
 
 
-def count_operation_modes(a):
-    """Which prime each sign change q -> -q maps each mode and singular-set part to;
-    only where the spec declares rotations (otherwise no Singular run)."""
-    m = a.mechanism
-    if not m.rotations or not a.modes:
-        return a
+def count_operation_modes(ctx, dec, *, zero_dimensional_as_parts: bool = False):
+    """Which prime each sign change q -> -q maps each mode and singular-set part to
+    (an OperationImages); only where the spec declares rotations (otherwise no
+    Singular run, None).  ``zero_dimensional_as_parts``: after a limit stopped the
+    decomposition, its zero-dimensional primes are reported as parts, and mapped so."""
+    m = ctx.mechanism
+    if not m.rotations or dec is None or not dec.modes:
+        return None
     index = {name: k + 1 for k, name in enumerate(m.variables)}
     signs = [[index[name] for name in group] for group in m.rotations]
-
-    def text(gens):
-        return [to_singular(p, a.names) for p in gens]
-
+    parts = dec.parts + (dec.zero_dimensional if zero_dimensional_as_parts else ())
     try:
-        v = a.run("orbits.sing.j2", "rotations", modes=[text(g) for g in a.mode_ideals],
-                  parts=[text(part.ideal) for part in a.singular_set], signs=signs)
+        v = ctx.run("orbits.sing.j2", "rotations", modes=[ctx.text(g.ideal) for g in dec.modes],
+                    parts=[ctx.text(part.ideal) for part in parts], signs=signs)
     except ResourceLimit as e:
         # The modes stand without it; later stages say if the whole run is out of time.
-        a.note_values(e.values)
-        a.timings[e.step] = e.seconds
-        a.not_computed.append("the operation modes (which primes are the same poses "
-                              "under q -> -q)")
-        return a
+        ctx.log.stopped(e)
+        return OperationImages(not_computed=("the operation modes (which primes are the same "
+                                             "poses under q -> -q)",))
+    mode_images = {mode.id: [] for mode in dec.modes}
+    part_images = {i: [] for i in range(1, len(parts) + 1)}
     for k, group in enumerate(m.rotations, start=1):
-        images = [_image(v, f"sign.{k}.mode.{i}") for i in range(1, len(a.modes) + 1)]
+        images = [_image(v, f"sign.{k}.mode.{i}") for i in range(1, len(dec.modes) + 1)]
         if 0 in images:
             place = m.rotation_places[k - 1] if k <= len(m.rotation_places) else m.path
             shown = ", ".join(group)
@@ -67,31 +64,14 @@ def count_operation_modes(a):
                              f"under ({shown}) -> -({shown}) (the image of "
                              f"V{images.index(0) + 1} is no mode), so q and -q are not the "
                              "same configuration of this system"])
-        for mode, image in zip(a.modes, images):
-            mode.images.append({"negated": list(group), "mode": image})
-        for i, part in enumerate(a.singular_set, start=1):
+        for mode, image in zip(dec.modes, images):
+            mode_images[mode.id].append({"negated": list(group), "mode": image})
+        for i in part_images:
             image = _image(v, f"sign.{k}.part.{i}")
             if image:  # else the part's image was not computed (a time limit upstream)
-                part.images.append({"negated": list(group), "part": image})
-    return a
-
-
-def also_after_a_limit(decompose):
-    """``decompose``, and where a time limit stops it after the modes were read, the
-    operation modes counted (a cheap run) before the limit stops the pipeline: the
-    Tsai 3-UPU's modes come in 20 s, the singular locus of its big mode does not."""
-    @functools.wraps(decompose)
-    def stage(a):
-        try:
-            return decompose(a)
-        except ResourceLimit:
-            if a.modes and "the motion modes" not in a.not_computed:
-                try:
-                    count_operation_modes(a)
-                except SingularFailed as e:  # the limit is the run's end, not this
-                    a.not_computed.append(f"the operation modes ({e.message()})")
-            raise
-    return stage
+                part_images[i].append({"negated": list(group), "part": image})
+    return OperationImages(modes=frozen_map({k: tuple(x) for k, x in mode_images.items()}),
+                           parts=frozen_map({k: tuple(x) for k, x in part_images.items()}))
 
 
 def _image(v: dict, key: str) -> int:

@@ -17,14 +17,10 @@ import time
 from dataclasses import dataclass
 from fractions import Fraction
 
-from typing import TYPE_CHECKING
-
 from . import numeric
 from .errors import ResourceLimit, SingularFailed
+from .points import candidates, read_shape
 from .polynomials import Poly
-
-if TYPE_CHECKING:  # analysis imports this module for its STAGES
-    from .analysis import Analysis
 
 SAMPLE_SECONDS = 60.0  # like the real-points certificate: min(--timeout, this)
 MAX_SAMPLES = 400  # per mode
@@ -58,13 +54,40 @@ class Coordinate:
         return Poly.var(n, self.s).scale(1 - u * u) - Poly.var(n, self.c).scale(2 * u)
 
 
-def sample_real_modes(a: Analysis) -> Analysis:
-    """Real sample points (at most MAX_SAMPLES) of every real curve and surface mode
-    on ``mode.real_samples``, in the user's variable order."""
+@dataclass(frozen=True)
+class ModeToSample:
+    dimension: int
+    real_motion: bool | None
+    real_points: bool | None
+
+
+@dataclass(frozen=True)
+class SampleInput:
+    """What sampling reads of the analysis: the modes' dimensions, realness and
+    ideals, and the real singular points (numeric coordinates, the modes through
+    them); and the context it runs Singular through."""
+
+    ctx: object  # context.Context
+    modes: tuple  # ModeToSample, in mode order
+    mode_ideals: tuple
+    singular_points: tuple = ()  # (numeric coordinates as text, modes through it, real)
+
+    names = property(lambda self: self.ctx.names)
+    mechanism = property(lambda self: self.ctx.mechanism)
+    options = property(lambda self: self.ctx.options)
+    run = property(lambda self: self.ctx.run)
+    deadline = property(lambda self: self.ctx.deadline)
+    parse = property(lambda self: self.ctx.parse)
+    text = property(lambda self: self.ctx.text)
+
+
+def sample_real_modes(a: SampleInput) -> dict:
+    """Real sample points (at most MAX_SAMPLES) of every real curve and surface mode,
+    {mode index: points}, in the user's variable order."""
     todo = [k for k, m in enumerate(a.modes) if m.dimension in (1, 2)
             and m.real_motion is not False and m.real_points is not False]
     if not todo:
-        return a
+        return {}
     deadline = a.deadline(min(a.options.timeout, SAMPLE_SECONDS))
     coordinates = _coordinates(a)
     singular = _real_singular_points(a)
@@ -80,12 +103,10 @@ def sample_real_modes(a: Analysis) -> Analysis:
     plans = {k: p for k, p in plans.items() if p["sections"]}
     if plans and time.monotonic() < deadline:
         _collect(a, plans, _run(a, plans, deadline, "sample2"), found, deadline)
-    for k in todo:
-        a.modes[k].real_samples = _choose(*found[k])
-    return a
+    return {k: _choose(*found[k]) for k in todo}
 
 
-def _coordinates(a: Analysis) -> list[Coordinate]:
+def _coordinates(a: SampleInput) -> list[Coordinate]:
     """The declared angles, then every variable in no angle."""
     index = {v: i for i, v in enumerate(a.mechanism.variables)}
     out, used = [], set()
@@ -95,20 +116,19 @@ def _coordinates(a: Analysis) -> list[Coordinate]:
     return out + [Coordinate(i) for i in range(len(a.names)) if i not in used]
 
 
-def _real_singular_points(a: Analysis) -> list[tuple[list[float], set[int]]]:
+def _real_singular_points(a: SampleInput) -> list[tuple[list[float], set[int]]]:
     """(numeric coordinates, ids of the modes through it; empty: not known)."""
     out = []
-    for orbit in a.orbits:
-        for point in orbit.points:
-            if point.real:
-                try:
-                    out.append(([float(x) for x in point.numeric], set(point.modes)))
-                except ValueError:
-                    continue  # inf, or a number past the floats
+    for numeric_, modes, real in a.singular_points:
+        if real:
+            try:
+                out.append(([float(x) for x in numeric_], set(modes)))
+            except ValueError:
+                continue  # inf, or a number past the floats
     return out
 
 
-def _on_mode(a: Analysis, k: int, singular):
+def _on_mode(a: SampleInput, k: int, singular):
     """The real singular points on mode k (all of them where the local analysis did
     not say which modes pass: a section that misses costs little)."""
     return [q for q, modes in singular if not modes or k + 1 in modes]
@@ -128,7 +148,7 @@ def _near_values(coordinate: Coordinate, q: list[float], width: float) -> list[f
     return [centre + sign * d for d in steps for sign in (1, -1)]
 
 
-def _first_plan(a: Analysis, k: int, coordinates, singular) -> dict:
+def _first_plan(a: SampleInput, k: int, coordinates, singular) -> dict:
     n, mode = len(a.names), a.modes[k]
     near, along, probes = [], [], []
     points = _on_mode(a, k, singular)
@@ -168,7 +188,7 @@ def _round_robin(lists):
     return [x[i] for i in range(longest) for x in lists if i < len(x)]
 
 
-def _second_plan(a: Analysis, k: int, coordinates, singular, found, values, first) -> dict:
+def _second_plan(a: SampleInput, k: int, coordinates, singular, found, values, first) -> dict:
     n, mode = len(a.names), a.modes[k]
     near, sections = [], []
     points = _on_mode(a, k, singular)
@@ -211,34 +231,31 @@ def _range(c: Coordinate, points) -> tuple[float, float]:
     return (lo - pad, hi + pad) if hi > lo else (lo - 1.0, hi + 1.0)
 
 
-def _run(a: Analysis, plans: dict, deadline: float, label: str) -> dict:
+def _run(a: SampleInput, plans: dict, deadline: float, label: str) -> dict:
     """One Singular run for all the modes' sections, within what is left of the
     stage's time; a limit or a failure keeps whatever was printed."""
-    from .analysis import _ideal_text
     modes, turns = [], []
     for m, (k, plan) in enumerate(plans.items(), start=1):
         plan["index"] = m
-        modes.append({"prime": _ideal_text(a, a.mode_ideals[k]),
-                      "probes": [_ideal_text(a, planes) for planes in plan["probes"]]})
-        turns.append([(m, s, _ideal_text(a, planes))
+        modes.append({"prime": a.text(a.mode_ideals[k]),
+                      "probes": [a.text(planes) for planes in plan["probes"]]})
+        turns.append([(m, s, a.text(planes))
                       for s, planes in enumerate(plan["sections"], start=1)])
     sections = _round_robin(turns)
-    from .analysis import _candidates
     left = deadline - time.monotonic()
     if left <= 0.5:
         return {}
     try:
         return a.run("sample.sing.j2", label, timeout=left, modes=modes, sections=sections,
-                     candidates=_ideal_text(a, _candidates(len(a.names))))
+                     candidates=a.text(candidates(len(a.names))))
     except ResourceLimit as e:  # a picture: what was found is kept, nothing is missing
-        a.note_values(e.values)
-        a.timings[e.step] = e.seconds
+        a.ctx.log.stopped(e)
         return e.values
     except SingularFailed:
         return {}
 
 
-def _collect(a: Analysis, plans: dict, values: dict, found: dict, deadline: float) -> None:
+def _collect(a: SampleInput, plans: dict, values: dict, found: dict, deadline: float) -> None:
     """The real points of every solved section, refined, into found[k] (near, along)."""
     n = len(a.names)
     seen = {k: {tuple(round(v, 7) for v in p) for group in found[k] for p in group}
@@ -270,12 +287,11 @@ def _collect(a: Analysis, plans: dict, values: dict, found: dict, deadline: floa
 _TERM = re.compile(r"([+-]?)(?:(\d+)(?:/(\d+))?\*?)?(?:(v)(\d+)|(T)(?:\^(\d+))?)?")
 
 
-def _shape(a: Analysis, text: str, n: int):
+def _shape(a: SampleInput, text: str, n: int):
     """(m(T), [g_i(T)]) of a shape basis m(T), c*v_i - c*g_i(T) as Singular prints it.
     Its coefficients run to hundreds of digits: a reader of this one form is ten
     times faster than the general parser, which is the fallback for anything else."""
     # the points stage's reader of the same bases, for any other form
-    from .analysis import _read_shape
     minpoly, coords = None, [None] * n
     for part in text.split(","):
         terms, position = [], 0
@@ -283,7 +299,7 @@ def _shape(a: Analysis, text: str, n: int):
             m = _TERM.match(part, position)
             if not m or m.end() == position or (m.group(2) is None and m.group(4) is None
                                                 and m.group(6) is None):
-                return _read_shape(a.parse(text, ("T",)), n)
+                return read_shape(a.parse(text, ("T",)), n)
             sign, num, den, v, i, t, power = m.groups()
             c = Fraction(int(num or 1), int(den or 1)) * (-1 if sign == "-" else 1)
             terms.append((c, int(i) - 1 if v else None, int(power or 1) if t else 0))
@@ -303,7 +319,7 @@ def _shape(a: Analysis, text: str, n: int):
             coords[i] = [(-x.numerator * c.denominator) / (x.denominator * c.numerator)
                          for x in g]
         else:
-            return _read_shape(a.parse(text, ("T",)), n)
+            return read_shape(a.parse(text, ("T",)), n)
     if minpoly is None or any(c is None for c in coords):
         raise SingularFailed("sample", "the primitive-element basis is not in shape form")
     return minpoly, coords

@@ -10,7 +10,7 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from mmode import analysis, figures, sampling  # noqa: E402
+from mmode import analysis, figures  # noqa: E402
 from mmode.drawing import angle_names, mechanism_json  # noqa: E402
 from mmode.errors import BadOption, SpecError  # noqa: E402
 from mmode.polynomials import ExprError  # noqa: E402
@@ -27,12 +27,8 @@ def report_of(stem: str) -> dict:
     """The JSON report of a library spec with its samples (and, until build_report
     adds them, the mechanism's angles and drawing)."""
     mechanism = load_spec(MECHANISMS / f"{stem}.yaml")
-    a = analysis.Analysis(mechanism, analysis.Options(find_singular(), timeout=60))
-    for stage in analysis.STAGES:
-        a = stage(a)
-    if sampling.sample_real_modes not in analysis.STAGES:
-        a = sampling.sample_real_modes(a)
-    report = json.loads(json.dumps(analysis.build_report(a).to_json()))  # as read back
+    options = analysis.Options(find_singular(), timeout=60, pictures=True)
+    report = json.loads(json.dumps(analysis.analyze(mechanism, options).to_json()))  # as read back
     for key, value in mechanism_json(mechanism).items():
         report["mechanism"].setdefault(key, value)
     return report

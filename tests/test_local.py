@@ -9,7 +9,9 @@ import pytest
 
 from conftest import ROOT
 from helpers import analyze_json
-from mmode import analysis, local
+from mmode import analysis, formulations, local
+from mmode.context import Context
+from mmode.facts import Decomposition
 from mmode.polynomials import Poly
 from mmode.singular import find_singular
 from mmode.spec import load_spec
@@ -60,9 +62,8 @@ FORMULATIONS = local.formulations
 def _analysis_of(spec):
     """Just enough of an analysis for local.formulations (whether I is radical only
     changes a text)."""
-    a = analysis.Analysis(load_spec(spec), analysis.Options(find_singular()))
-    a.ideal = {"radical": True}
-    return a
+    ctx = Context(load_spec(spec), analysis.Options(find_singular()))
+    return ctx, Decomposition(radical=True)
 
 
 @pytest.mark.parametrize("spec", [
@@ -75,7 +76,7 @@ def test_every_formulation_gives_the_same_results(spec, monkeypatch):
     """Each formulation alone (no race), where it finishes within 20 s; the stalls
     measured (issue 11): the Groebner bases in all variables at the slot's second point."""
     results = {}
-    for k in range(len(FORMULATIONS(_analysis_of(spec)))):
+    for k in range(len(FORMULATIONS(*_analysis_of(spec)))):
         monkeypatch.setattr(local, "formulations", _alone(k))
         report = analyze_json(spec, partial_ok=True, keep_scripts=None, timeout=20)
         points = sorted(report["singular_points"], key=lambda p: p["numeric"])
@@ -89,11 +90,11 @@ def test_every_formulation_gives_the_same_results(spec, monkeypatch):
 
 
 def _rotated(k):
-    return lambda a: (lambda forms: forms[k:] + forms[:k])(FORMULATIONS(a))
+    return lambda *args: (lambda forms: forms[k:] + forms[:k])(FORMULATIONS(*args))
 
 
 def _alone(k):
-    return lambda a: [dict(FORMULATIONS(a)[k], place=0)]
+    return lambda *args: [dict(FORMULATIONS(*args)[k], place=0)]
 
 
 def test_the_stall_of_issue_11_is_overtaken(monkeypatch):
@@ -119,15 +120,15 @@ def test_a_stalled_formulation_is_overtaken_by_the_next(monkeypatch):
     """The first formulation's run stands in for a stall (a real Singular in an endless
     loop); after its slice the second joins and finishes: its results are reported and
     the method says which formulation gave them."""
-    real = analysis._local_script
+    real = local.local_script
 
-    def stall_first(a, step, pairs, points):
+    def stall_first(ctx, dec, step, pairs, points):
         if points[0]["formulation"]["place"] == 0:
             return STALL
-        return real(a, step, pairs, points)
+        return real(ctx, dec, step, pairs, points)
 
-    monkeypatch.setattr(analysis, "_local_script", stall_first)
-    monkeypatch.setattr(local, "SLICE_SECONDS", 0.2)
+    monkeypatch.setattr(local, "local_script", stall_first)
+    monkeypatch.setattr(formulations, "SLICE_SECONDS", 0.2)
     mechanism = load_spec(SLOT)
     report = analysis.analyze(mechanism, analysis.Options(find_singular(), timeout=60))
     assert report.status == "ok" and not report.not_computed

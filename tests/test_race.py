@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from mmode import local
+from mmode import formulations, local
 from mmode.errors import SingularFailed, SingularOutOfMemory, SingularTimeout
 from mmode.singular import Cancelled, RunResult
 
@@ -47,7 +47,7 @@ def _race(behaviour, together=1, timeout=10.0):
 
 @pytest.fixture(autouse=True)
 def short_slices(monkeypatch):
-    monkeypatch.setattr(local, "SLICE_SECONDS", 0.2)
+    monkeypatch.setattr(formulations, "SLICE_SECONDS", 0.2)
 
 
 def test_a_quick_first_run_races_alone():

@@ -11,8 +11,9 @@ import pytest
 from recordings import GOLDEN, normalised, normalised_text, terminal_text
 
 from mmode import analysis
+from mmode.errors import SingularFailed
 from mmode.report import Report
-from mmode.singular import Replay, Singular
+from mmode.singular import Replay, Runner, Singular
 from mmode.spec import load_spec
 
 RECORDED = sorted(p.parent.parent for p in GOLDEN.glob("*/recorded/report.json"))
@@ -47,9 +48,31 @@ def test_a_recorded_report_reads_back_into_the_same_report(case):
 
 
 def test_a_step_without_a_recording_is_a_failed_step_not_a_crash(tmp_path):
-    from mmode.errors import SingularFailed
+    """The pipeline's one policy for a failed step: the report says which step failed
+    and why (status failed; the CLI exits 3 with it), nothing is raised past it."""
     case = RECORDED[0]
     (tmp_path / "report.json").write_text((case / "recorded" / "report.json").read_text())
     options = analysis.Options(Singular("replay"), runner=Replay.of_recording(tmp_path))
-    with pytest.raises(SingularFailed, match="no recorded output"):
-        analysis.analyze(load_spec(case / "spec.yaml"), options)
+    report = analysis.analyze(load_spec(case / "spec.yaml"), options)
+    assert report.status == "failed"
+    assert "01-decompose" in report.message and "no recorded output" in report.message
+    assert report.modes == [] and report.singular_points == []
+
+
+def test_a_step_failing_midway_keeps_what_the_steps_before_it_found():
+    """A run that fails after the decomposition (here: the points step's recording is
+    garbage) keeps the modes and says which step failed."""
+    case = next(c for c in RECORDED if any(c.glob("recorded/*-points.out")))
+    replay = Replay.of_recording(case / "recorded")
+
+    def garbled(singular, script, *, step, **kw):
+        if step.endswith("-points"):
+            raise SingularFailed(step, "garbage in its output")
+        return replay.run(singular, script, step=step, **kw)
+
+    options = analysis.Options(Singular("replay"), runner=Runner(garbled, replay.first))
+    report = analysis.analyze(load_spec(case / "spec.yaml"), options)
+    expected = json.loads((case / "recorded" / "report.json").read_text())
+    assert report.status == "failed" and "points" in report.message
+    assert len(report.modes) == len(expected["modes"]) > 0
+    assert report.singular_points == []

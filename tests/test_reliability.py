@@ -289,8 +289,8 @@ def test_ctrl_c_at_any_moment_exits_130_with_one_line():
 def test_a_certificate_cut_off_says_so(monkeypatch):
     import io
     import json
-    from mmode import analysis
-    monkeypatch.setattr(analysis, "REAL_POINTS_SECONDS", 0.001)
+    from mmode import real
+    monkeypatch.setattr(real, "REAL_POINTS_SECONDS", 0.001)
     out = io.StringIO()
     status = run_analyze(FIXTURES / "four-bar-with-a-ground-pivot-far-away.yaml",
                          output_format="json", out=out)

@@ -279,18 +279,15 @@ def test_ctrl_c_during_the_race_leaves_no_process(fake):
 def test_ctrl_c_during_the_point_runs_leaves_no_process(fake, monkeypatch):
     """KeyboardInterrupt while batches of points run: the runs still going are killed
     before mmode gives up (they were left to run on their own)."""
-    from types import SimpleNamespace
-    from mmode import analysis
+    from mmode import local
+    from mmode.context import Context, Options
+    from mmode.spec import load_spec
     singular = fake("sleep 52.75")
-    monkeypatch.setattr(analysis, "_local_script", lambda a, step, pairs, points: "quit;\n")
-    steps = iter(range(1, 100))
-    from mmode.singular import LIVE
-    a = SimpleNamespace(options=SimpleNamespace(singular=singular, timeout=30, keep_dir=None,
-                                                runner=LIVE),
-                        next_step=lambda label: f"{next(steps):02d}-{label}")
+    ctx = Context(load_spec(SPEC), Options(singular, timeout=30))
     _interrupt_once(lambda: len(_running("52.75")) >= 3)
     with pytest.raises(KeyboardInterrupt):
-        list(analysis._run_point_batches(a, [], [{}] * 3, [[0], [1], [2]]))
+        list(local.run_point_batches(ctx, lambda step, points: "quit;\n", [{}] * 3,
+                                     [[0], [1], [2]]))
     time.sleep(0.3)
     assert _running("52.75") == []
 

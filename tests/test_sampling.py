@@ -17,15 +17,10 @@ ROOT = Path(__file__).resolve().parent.parent
 MECHANISMS = ROOT / "mechanisms"
 
 
-def analysed(spec: Path, timeout=60, runner=LIVE) -> analysis.Analysis:
-    """Every stage of the pipeline, then the sampling (once, wired in or not)."""
-    a = analysis.Analysis(load_spec(spec), analysis.Options(find_singular(), timeout=timeout,
-                                                            runner=runner))
-    for stage in analysis.STAGES:
-        a = stage(a)
-    if sampling.sample_real_modes not in analysis.STAGES:
-        a = sampling.sample_real_modes(a)
-    return a
+def analysed(spec: Path, timeout=60, runner=LIVE):
+    """Every stage of the pipeline, the sampling included: the report."""
+    return analysis.analyze(load_spec(spec), analysis.Options(
+        find_singular(), timeout=timeout, runner=runner, pictures=True))
 
 
 def with_curves_or_surfaces():
@@ -41,7 +36,7 @@ def with_curves_or_surfaces():
 @pytest.mark.singular
 @pytest.mark.parametrize("spec", with_curves_or_surfaces())
 def test_every_sample_is_a_point_of_its_mode(spec):
-    report = analysis.build_report(analysed(spec)).to_json()
+    report = analysed(spec).to_json()
     variables = report["variables"]
     sampled = 0
     for mode in report["modes"]:
@@ -80,7 +75,7 @@ def tangent(generators, q):
 def test_every_branch_through_the_4bar_singular_points_is_sampled():
     """The paper's 4-bar: 3 singular points, 2 modes through each (Sec. 3.2); each mode
     has samples close to each of its singular points on both sides of it."""
-    report = analysis.build_report(analysed(MECHANISMS / "four-bar-equal-links.yaml")).to_json()
+    report = analysed(MECHANISMS / "four-bar-equal-links.yaml").to_json()
     variables = report["variables"]
     # the foldings (by hand: all s_i = 0 and c_i = +-1 with c1 + c2 + c3 = 1), in
     # (c1, s1, c2, s2, c3, s3)

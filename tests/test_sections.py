@@ -4,17 +4,19 @@ them compared; dense random planes, retried when they miss, only as the fallback
 
 import re
 from fractions import Fraction
+from types import SimpleNamespace
 
 import pytest
 
 from conftest import ROOT
 from helpers import analyze_json
-from mmode.analysis import Orbit, section_values
+from mmode.assemble import singular_points
 from mmode.errors import SingularFailed
 from mmode.expectations import compare_along
-from mmode.local import merge_sections
+from mmode.facts import Located, LocalResults, Orbit, Outputs, PointLocal, Points
+from mmode.points import section_values
 from mmode.render import render_script
-from mmode.results import Field, IntersectionMultiplicity, SingularPoint
+from mmode.results import Field, IntersectionMultiplicity
 from mmode.singular import find_singular, run_singular
 from mmode.spec import load_spec
 
@@ -112,36 +114,32 @@ def test_points_on_another_mode_or_part_are_refused():
 
 # --- two sections: the smaller value is the generic one ---
 
-def _point(orbit, multiplicity, values):
-    ims = [IntersectionMultiplicity([1, 2], v, v > 1, f"route {v}", 1, v == 1, v)
-           for v in values]
-    return SingularPoint(id=f"q{orbit}", orbit=orbit, coordinates=["0"], numeric=["0"],
-                         real=True, field=Field(1, None, None, None), sources=[],
-                         modes=[1, 2], multiplicity=multiplicity,
-                         intersection_multiplicities=ims, generic_point_of=1)
+def _facts(multiplicity, values):
+    ims = tuple(IntersectionMultiplicity([1, 2], v, v > 1, f"route {v}", 1, v == 1, v)
+                for v in values)
+    return PointLocal(modes=(1, 2), multiplicity=multiplicity,
+                      mode_multiplicities={"1": 1, "2": 1},
+                      tangent_cone=None, intersections=ims)
 
 
-class _State:
-    def __init__(self, orbits):
-        self.orbits = orbits
-
-
-def _sections(first, second):
-    one, two = Orbit([], []), Orbit([], [])
-    for orbit, k, (mult, values) in ((one, 1, first), (two, 2, second)):
-        orbit.generic_of, orbit.points = 1, [_point(k, mult, values)]
-        orbit.section = [(0, k - 1)]
-        orbit.route = f"coordinate section x = {k - 1}"
-    two.check = True
-    return one, two
+def _shown(first, second):
+    """The points the report shows for a part analysed on x = 0 (first) and x = 1."""
+    orbits, at = [], {}
+    for k, (mult, values) in enumerate((first, second)):
+        located = Located(id=f"q{k + 1}", coordinates=("0",), numeric=("0",), real=True,
+                          field=Field(1, None, None, None))
+        orbits.append(Orbit(prime=(), sources=(), points=(located,), generic_of=1,
+                            section=((0, k),), route=f"coordinate section x = {k}",
+                            check=k == 1))
+        at[k] = _facts(mult, values)
+    outs = Outputs(points=Points(tuple(orbits)), local=LocalResults(at=at))
+    ctx = SimpleNamespace(mechanism=SimpleNamespace(variables=["x", "y", "z"]))
+    return singular_points(ctx, outs)
 
 
 def test_agreeing_sections_say_so():
-    one, two = _sections((2, [1]), (2, [1]))
-    state = _State([one, two])
-    merge_sections(state)
-    (p,) = state.orbits[0].points
-    assert state.orbits == [one] and p.second_section_agrees is True
+    (p,) = _shown((2, [1]), (2, [1]))
+    assert p.id == "q1" and p.second_section_agrees is True
     assert p.section == "coordinate section x = 0: the invariants agree"
 
 
@@ -149,26 +147,19 @@ def test_differing_sections_report_the_whole_point_of_the_smaller_values():
     # x = 0 happens to be special (multiplicity 3, i = 3): x = 1 gives 2 and 2, and by
     # upper semicontinuity those are (bounds of) the generic values along the part: the
     # second section's whole point is reported, in the first one's place and number.
-    one, two = _sections((3, [3]), (2, [2]))
-    state = _State([one, two])
-    merge_sections(state)
-    assert state.orbits == [two]
-    (p,) = state.orbits[0].points
-    assert p.id == "q1" and p.orbit == 1
+    (p,) = _shown((3, [3]), (2, [2]))
+    assert p.id == "q1" and p.orbit == 1 and p.section_planes == [["x", 1]]
     assert p.multiplicity == 2 and p.intersection_multiplicities[0].value == 2
     assert p.second_section_agrees is False
     assert p.section.startswith("coordinate section x = 1: on the first section "
-                                "coordinate section x = 0 they were larger (multiplicity 3 "
+                                "x = 0 they were larger (multiplicity 3 "
                                 "and 2 on x = 1; i(V1, V2) 3 and 2 on x = 1)")
     assert "upper bounds of the generic values by upper semicontinuity" in p.section
 
 
 def test_sections_that_disagree_both_ways_are_said_to_give_bounds_only():
-    one, two = _sections((3, [2]), (2, [3]))
-    state = _State([one, two])
-    merge_sections(state)
-    assert state.orbits == [one]
-    (p,) = state.orbits[0].points
+    (p,) = _shown((3, [2]), (2, [3]))
+    assert p.section_planes == [["x", 0]]
     assert p.multiplicity == 3 and p.intersection_multiplicities[0].value == 2
     assert p.second_section_agrees is False
     assert "neither is shown to be generic" in p.section

@@ -2,32 +2,42 @@
 ideal, with a check by the mode's own generators where a component lies on another
 mode) against the route after elimpart, on hand examples and on the library."""
 
+from types import SimpleNamespace
+
 import pytest
 
 from conftest import ROOT
-from mmode import analysis
+from mmode import context
+from mmode.assemble import build_report
+from mmode.decompose import decompose
+from mmode.facts import Outputs
 from mmode.singular import find_singular
 from mmode.spec import load_spec
 
 
 def _decomposed(spec, route, monkeypatch, algorithm="auto"):
-    """The decompose stage with the singular-locus route forced in its script."""
-    render = analysis.render_script
-    monkeypatch.setattr(analysis, "render_script",
-                        lambda template, **context: render(template, slocus=route, **context))
-    a = analysis.Analysis(load_spec(spec), analysis.Options(find_singular(), timeout=120,
-                                                            algorithm=algorithm))
+    """The decompose stage with the singular-locus route forced in its script: the
+    report of its output alone (modes, parts; the ideal), and the routes printed."""
+    render = context.render_script
+    monkeypatch.setattr(context, "render_script",
+                        lambda template, **kw: render(template, slocus=route, **kw))
+    ctx = context.Context(load_spec(spec), context.Options(find_singular(), timeout=120,
+                                                           algorithm=algorithm))
     routes = {}
-    record = a.record
+    record = ctx.log.record
 
     def keep_routes(result):
         routes.update({k: v for k, v in result.values.items() if k.endswith(".sing.route")})
         return record(result)
 
-    a.record = keep_routes
-    analysis.decompose(a)
-    monkeypatch.setattr(analysis, "render_script", render)
-    return a, routes
+    ctx.log.record = keep_routes
+    dec = decompose(ctx)
+    monkeypatch.setattr(context, "render_script", render)
+    report = build_report(ctx, Outputs(decomposition=dec))
+    return SimpleNamespace(modes=report.modes, ideal=report.ideal,
+                           singular_set=[p for p in report.singular_set if p.dimension > 0],
+                           orbits=[SimpleNamespace(prime=list(p.ideal))
+                                   for p in dec.zero_dimensional]), routes
 
 
 def _loci(a):

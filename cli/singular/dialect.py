@@ -36,8 +36,10 @@ class Values(dict):
     def __missing__(self, key):
         raise MissingResult(self.step, key)
 
-    def int(self, key: str) -> int:
-        """The integer printed under ``key``."""
+    def int(self, key: str, default: int | None = None) -> int:
+        """The integer printed under ``key`` (``default`` if given and it is missing)."""
+        if default is not None and key not in self:
+            return default
         text = self[key]
         try:
             return int(text)
