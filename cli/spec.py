@@ -18,6 +18,7 @@ from pathlib import Path
 import yaml
 
 from .errors import SpecError
+from .expected_schema import EXPECTED_SCHEMA
 from .drawing import Drawing, read_drawing
 from .linkage import linkage_drawing, loop_equations
 from .polynomials import (IDENTIFIER, Budget, ExprError, Poly, exact_rational, format_poly,
@@ -65,75 +66,6 @@ DRAWING_SCHEMA = {
                  "description": ("the two coordinates of the mode plot: variables or angles "
                                  "(theta1 for the pair [c1, s1], theta_crank for "
                                  "[c_crank, s_crank], else theta<k> for the k-th pair)")},
-    },
-}
-
-EXPECTED_SCHEMA = {
-    "type": "object",
-    "description": "Published results the tests compare with (optional).",
-    "additionalProperties": False,
-    "properties": {
-        "radical": {"type": "boolean"},
-        "prime": {"type": "boolean"},
-        "time_limit": {"type": "integer", "description": (
-            "test with this --timeout and --max-time; a partial report (exit 4) must "
-            "still show the facts")},
-        "modes": {"type": "integer"},
-        "operation_modes": {"type": "integer", "description": (
-            "orbits of the modes' primes under q -> -q on the rotation groups "
-            "(the same as modes without rotations)")},
-        "mode_dimensions": {"type": "array", "items": {"type": "integer"}},
-        "modes_smooth": {"type": "array", "items": {"type": "boolean"}},
-        "singular_points": {"type": "integer"},
-        "real_motions": {"type": "integer", "description": "modes shown to move in the reals"},
-        "complex_only_modes": {"type": "integer",
-                               "description": "modes certified to have no real point"},
-        "real_rigid_modes": {"type": "integer",
-                             "description": "isolated (dimension 0) modes that are real"},
-        "singular_set_dimensions": {"type": "array", "items": {"type": "integer"}},
-        "real_singular_points": {"type": "integer"},
-        "along": {
-            "type": "array",
-            "description": ("one entry per curve or surface of the singular set with a generic "
-                            "point: its values transversal to it (within a coordinate section)"),
-            "items": {
-                "type": "object",
-                "additionalProperties": False,
-                "required": ["dimension", "modes"],
-                "properties": {
-                    "dimension": {"type": "integer"},
-                    "modes": {"type": "integer"},
-                    "multiplicity": {"type": "integer"},
-                    "tangent_cone_components": {"type": "array", "items": {"type": "integer"}},
-                    "intersection_multiplicities": {"type": "array",
-                                                    "items": {"type": "integer"}},
-                    "tangential_pairs": {"type": "integer"},
-                    "coordinate_section": {"type": "boolean"},
-                },
-            },
-        },
-        "points": {
-            "type": "array",
-            "items": {
-                "type": "object",
-                "additionalProperties": False,
-                "required": ["coordinates"],
-                "properties": {
-                    "coordinates": {"type": "array", "items": {"type": "string"}},
-                    "modes": {"type": "integer"},
-        "operation_modes": {"type": "integer", "description": (
-            "orbits of the modes' primes under q -> -q on the rotation groups "
-            "(the same as modes without rotations)")},
-                    "multiplicity": {"type": "integer"},
-                    "tangent_cone_components": {"type": "array",
-                                                "items": {"type": "integer"}},
-                    "tangent_cone_lines": {"type": "integer"},
-                    "intersection_multiplicities": {"type": "array",
-                                                    "items": {"type": "integer"}},
-                    "tangential_pairs": {"type": "integer"},
-                },
-            },
-        },
     },
 }
 
