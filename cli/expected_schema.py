@@ -55,9 +55,9 @@ EXPECTED_SCHEMA = {
                 "properties": {
                     "coordinates": {"type": "array", "items": {"type": "string"}},
                     "modes": {"type": "integer"},
-        "operation_modes": {"type": "integer", "description": (
-            "orbits of the modes' primes under q -> -q on the rotation groups "
-            "(the same as modes without rotations)")},
+                    "operation_modes": {"type": "integer", "description": (
+                        "orbits of the modes' primes under q -> -q on the rotation groups "
+                        "(the same as modes without rotations)")},
                     "multiplicity": {"type": "integer"},
                     "tangent_cone_components": {"type": "array",
                                                 "items": {"type": "integer"}},
