@@ -10,7 +10,6 @@ from __future__ import annotations
 import json
 import re
 import sys
-import unicodedata
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -23,14 +22,18 @@ from .drawing import Drawing, read_drawing
 from .linkage import linkage_drawing, loop_equations
 from .polynomials import (IDENTIFIER, Budget, ExprError, Poly, exact_rational, format_poly,
                           parse_polynomial, shown)
+from .yamlmarks import (MAX_YAML_DEPTH, MAX_YAML_NODES, Locator, compose, key_text, place,
+                        plain_data)
+
+# What other modules read from here, some of it defined in the modules spec.py is split into.
+__all__ = ["DRAWING_SCHEMA", "EXPECTED_SCHEMA", "MAX_EQUATIONS", "MAX_EQUATION_TEXT",
+           "MAX_SPEC_BYTES", "MAX_VARIABLES", "MAX_YAML_DEPTH", "MAX_YAML_NODES", "SPEC_SCHEMA",
+           "STDIN_NAME", "Mechanism", "compose_spec", "load_spec", "parse_spec_text", "place",
+           "plain_data", "read_spec_stdin", "read_spec_text", "schema_json"]
 
 MAX_SPEC_BYTES = 256 << 10  # PyYAML reads about 1 MB/s at worst (blank lines, comments)
 MAX_VARIABLES = 200
 MAX_EQUATIONS = 500
-# PyYAML in Python takes about 50 us a node: 5,000 nodes (the largest spec in
-# mechanisms/ has 333) keep reading any spec well under a second.
-MAX_YAML_NODES = 5_000
-MAX_YAML_DEPTH = 32
 MAX_EQUATION_TEXT = 100_000  # characters of all the equations together
 
 _NAME = IDENTIFIER.pattern.rstrip("\\Z")
@@ -166,97 +169,6 @@ class Mechanism:
     drawing: Drawing | None = None  # planar joint positions, for pictures
 
 
-class _SpecLoader(yaml.SafeLoader):
-    """A safe loader that refuses aliases (no alias bombs), explicit tags (a spec
-    has no use for them, and they would be silently ignored), duplicate anchors,
-    and documents too large or too deep to be a spec."""
-
-    def __init__(self, stream):
-        super().__init__(stream)
-        self.keys, self.nodes, self.tagged = (), 0, []
-
-    def compose_node(self, parent, index):
-        event = self.peek_event()
-        keys = self.keys
-        if isinstance(parent, yaml.SequenceNode):
-            keys += (index,)
-        elif isinstance(index, yaml.ScalarNode):  # the value of that key
-            keys += (index.value,)
-        if isinstance(event, yaml.AliasEvent):
-            raise yaml.MarkedYAMLError(None, None, "YAML aliases (*name) are not allowed in a spec",
-                                       event.start_mark)
-        if event.tag is not None:  # reported after the problems the value has
-            self.tagged.append((event.start_mark, keys))
-        if event.anchor is not None and event.anchor in self.anchors:
-            anchor = event.anchor if len(event.anchor) <= 40 else event.anchor[:40] + "..."
-            raise yaml.MarkedYAMLError(None, None, f"duplicate YAML anchor &{anchor}",
-                                       event.start_mark)
-        self.nodes += 1
-        if self.nodes > MAX_YAML_NODES:
-            raise yaml.MarkedYAMLError(None, None, f"the spec has more than {MAX_YAML_NODES} "
-                                       "YAML values", event.start_mark)
-        if len(keys) > MAX_YAML_DEPTH:
-            raise yaml.MarkedYAMLError(None, None, "the document is nested too deeply "
-                                       f"(more than {MAX_YAML_DEPTH} levels)", event.start_mark)
-        outer, self.keys = self.keys, keys
-        try:
-            return super().compose_node(parent, index)
-        finally:
-            self.keys = outer
-
-
-def _line_column(text: str, position: int) -> tuple[int, int]:
-    """1-based line and column of a character, counted as PyYAML's marks count them."""
-    before = text[:position]
-    breaks = list(re.finditer(r"\r\n|[\n\r\x85\u2028\u2029]", before))
-    start = breaks[-1].end() if breaks else 0
-    return len(breaks) + 1, position - start - before.count("\ufeff", start) + 1
-
-
-def _compose(text: str, filename: str):
-    """The YAML node tree of a spec and the problems of its explicit tags, or
-    SpecError with one line ``FILE:LINE:COL: ...``."""
-    loader = None
-    try:
-        loader = _SpecLoader(text)
-        root = loader.get_single_node()
-        return root, [f"{filename}:{mark.line + 1}:{mark.column + 1}: {_key(keys)}: "
-                      "YAML tags are not allowed in a spec" for mark, keys in loader.tagged]
-    except yaml.MarkedYAMLError as e:
-        mark = e.problem_mark or e.context_mark or loader
-        problem = f"{filename}:{mark.line + 1}:{mark.column + 1}: YAML error: {e.problem or e.context}"
-    except yaml.reader.ReaderError as e:
-        line, column = _line_column(text, e.position)
-        kind = "control character" if unicodedata.category(chr(e.character)) == "Cc" else "character"
-        problem = (f"{filename}:{line}:{column}: YAML error: {kind} U+{e.character:04X} is not "
-                   "allowed in a spec")
-    except (yaml.YAMLError, RecursionError) as e:
-        where = f"{loader.line + 1}:{loader.column + 1}" if loader else "1:1"
-        what = "the document is nested too deeply" if isinstance(e, RecursionError) else e
-        problem = f"{filename}:{where}: YAML error: {what}"
-    finally:
-        if loader is not None:
-            loader.dispose()
-    raise SpecError([" ".join(problem.split())])  # one line, whatever PyYAML wrote
-
-
-def _at(path_: str, node) -> str:
-    m = node.start_mark
-    return f"{path_}:{m.line + 1}:{m.column + 1}"
-
-
-def _key(keys) -> str:
-    out = ""
-    for k in keys:
-        if isinstance(k, int):
-            out += f"[{k}]"
-            continue
-        if not (isinstance(k, str) and k.isascii() and k.isprintable() and 0 < len(k) <= 40):
-            k = shown(k)  # no newline, escape sequence or page-long key in a message
-        out += f".{k}" if out else k
-    return out or "(top level)"
-
-
 _TYPE_NAMES = {"object": "a mapping", "array": "a list", "string": "a string",
                "integer": "an integer", "number": "a number", "boolean": "true or false"}
 
@@ -289,7 +201,7 @@ class _Validator:
                 isinstance(node, (yaml.SequenceNode, yaml.MappingNode)):
             message = ("a list or a range of values makes a parameter sweep: run "
                        "'mmode sweep' on this spec")
-        self.problems.append(f"{_at(self.filename, node)}: {_key(keys)}: {message}")
+        self.problems.append(f"{place(self.filename, node)}: {key_text(keys)}: {message}")
 
     def validate(self, node, schema, keys=()):
         """Return the plain Python value of ``node`` (None where invalid)."""
@@ -369,29 +281,6 @@ class _Validator:
         return [self.validate(item, sub, keys + (i,)) for i, item in enumerate(items)]
 
 
-class _Locator:
-    """The YAML node at a key path (for marks of semantic errors); each mapping
-    is indexed once, so that thousands of problems do not take quadratic time."""
-
-    def __init__(self, root):
-        self.root, self.tables = root, {}
-
-    def find(self, keys):
-        node = self.root
-        for k in keys:
-            if isinstance(node, yaml.MappingNode):
-                table = self.tables.get(id(node))
-                if table is None:
-                    table = self.tables[id(node)] = {}
-                    for kn, v in node.value:
-                        if isinstance(kn, yaml.ScalarNode):
-                            table.setdefault(kn.value, v)
-                node = table.get(k, node)
-            elif isinstance(node, yaml.SequenceNode) and isinstance(k, int) and k < len(node.value):
-                node = node.value[k]
-        return node
-
-
 def load_spec(path) -> Mechanism:
     """Read, validate and parse a spec file; raise SpecError listing every problem."""
     return parse_spec_text(read_spec_text(path), str(path))
@@ -441,27 +330,17 @@ def compose_spec(text: str, filename: str):
     read (no aliases, no tags, bounded), or SpecError."""
     if len(text) > MAX_SPEC_BYTES:
         raise SpecError([f"{filename}: the spec is larger than {MAX_SPEC_BYTES} bytes"])
-    root, tag_problems = _compose(text, filename)
+    root, tag_problems = compose(text, filename)
     if tag_problems:
         raise SpecError(tag_problems)
     return root
-
-
-def plain_data(node):
-    """The plain Python value of a composed node (tags were refused when composing)."""
-    return yaml.SafeLoader("").construct_document(node) if node is not None else None
-
-
-def place(filename: str, node) -> str:
-    """``FILE:LINE:COL`` of a node, for messages."""
-    return _at(filename, node)
 
 
 def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
     """Validate and parse spec text; raise SpecError listing every problem."""
     if len(text) > MAX_SPEC_BYTES:
         raise SpecError([f"{filename}: the spec is larger than {MAX_SPEC_BYTES} bytes"])
-    root, tag_problems = _compose(text, filename)
+    root, tag_problems = compose(text, filename)
     try:
         mechanism = _parse_tree(root, filename)
     except SpecError as e:
@@ -479,7 +358,7 @@ def _parse_tree(root, filename: str) -> Mechanism:
     if raw is None:
         raise SpecError(v.problems)
 
-    locate = _Locator(root).find
+    locate = Locator(root).find
 
     def err(keys, message):
         v.error(locate(keys), keys, message)
@@ -564,7 +443,7 @@ def _parse_tree(root, filename: str) -> Mechanism:
             if e.symbol in refused:
                 continue
             col = f" (column {e.column} of the equation)" if e.column else ""
-            v.problems.append(f"{_at(filename, locate(('equations', i)))}: equations[{i}]: {e}{col}")
+            v.problems.append(f"{place(filename, locate(('equations', i)))}: equations[{i}]: {e}{col}")
             if budget.left < 0:
                 break  # every later equation would say the same
             continue
