@@ -284,7 +284,9 @@ def test_ctrl_c_during_the_point_runs_leaves_no_process(fake, monkeypatch):
     from mmode.spec import load_spec
     singular = fake("sleep 52.75")
     ctx = Context(load_spec(SPEC), Options(singular, timeout=30))
-    _interrupt_once(lambda: len(_running("52.75")) >= 3)
+    from mmode.singular import cpu_count
+    # at most one batch per core runs at once: as many fakes as that (2 here, not 3)
+    _interrupt_once(lambda: len(_running("52.75")) >= min(3, cpu_count()))
     with pytest.raises(KeyboardInterrupt):
         list(local.run_point_batches(ctx, lambda step, points: "quit;\n", [{}] * 3,
                                      [[0], [1], [2]]))
