@@ -35,7 +35,8 @@ import jinja2
 
 from .report import (GLOSSARY, Formatter, _real_lines_words, held_constant, printable,
                      summary)
-from .results import Report, angle_name, joint_angles
+from .derived import angle_name, joint_angles
+from .results import Report
 
 SCRIPTS_HINT = ("The JSON report does not keep the Singular scripts: run `mmode analyze "
                 "SPEC --keep-scripts DIR --format html`, or `mmode report RESULT.json "

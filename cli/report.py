@@ -8,7 +8,8 @@ import re
 import shutil
 from enum import Enum
 
-from .results import Report, angle_name, joint_angles, transition_graph
+from .derived import angle_name, joint_angles, transition_graph
+from .results import Report
 from .rotations import (operation_modes, part_classes, rotation_groups,
                         singular_configurations)
 
@@ -242,7 +243,7 @@ def held_constant(report: Report, mode) -> str:
     generators: joint angles (both c and s fixed: locked at that angle) and other
     variables at a rational value; '' if nothing."""
     import math
-    from .results import constant_values
+    from .derived import constant_values
     from .polynomials import fraction_text
     values = constant_values(mode.generators, report.variables)
     said, paired = [], set()
@@ -291,7 +292,7 @@ def _real_lines_words(component, variables, point) -> str:
     """', all real' / ', 1 of them real' / ', none real: complex' for a cone component's
     lines, ', real' for a linear space at a real point, '' where not determined."""
     from dataclasses import asdict
-    from .results import real_lines
+    from .derived import real_lines
     if component.dimension > 1:
         # A linear space (degree 1) over the point's field, which is real at a real point.
         return ", real" if component.degree == 1 and point.real else ""
