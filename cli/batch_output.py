@@ -11,7 +11,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from .batch import SpecResult, summary_of, write_atomically
-from .report import printable
+from .escaping import printable
 
 COLUMNS = ("mechanism", "modes", "DOF", "singular points", "tangential", "time", "status")
 

@@ -86,7 +86,7 @@ def _write_plots(data: dict, plots_dir) -> None:
 
 def say(text: str) -> None:
     """One line on stderr; text from a spec (a key, a path) is escaped there too."""
-    from .report import printable
+    from .escaping import printable
     click.echo(f"mmode: {printable(str(text))}", err=True)
 
 
@@ -134,7 +134,7 @@ def at_the_boundary(work) -> int:
                 else f"terminated by {stopped}")
             return 130 if isinstance(stopped, KeyboardInterrupt) else 128 + stopped.signum
         import traceback
-        from .report import printable
+        from .escaping import printable
         click.echo(f"mmode: internal error: {type(e).__name__}: {printable(str(e))}\n"
                    "Please report this with the spec and the output of "
                    "'mmode analyze --keep-scripts DIR'.", err=True)

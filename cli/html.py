@@ -33,10 +33,11 @@ from pathlib import Path
 
 import jinja2
 
-from .report import (GLOSSARY, Formatter, _real_lines_words, held_constant, printable,
-                     summary)
 from .derived import angle_name, joint_angles
+from .escaping import printable
+from .report import Formatter
 from .results import Report
+from .wording import GLOSSARY, _real_lines_words, held_constant, summary
 
 SCRIPTS_HINT = ("The JSON report does not keep the Singular scripts: run `mmode analyze "
                 "SPEC --keep-scripts DIR --format html`, or `mmode report RESULT.json "

@@ -23,7 +23,7 @@ import yaml
 from .batch import BatchOptions, SpecResult, run_batch, summary_of
 from .errors import BadOption, SpecError
 from .polynomials import fraction_text
-from .report import printable
+from .escaping import printable
 
 MAX_COMBINATIONS = 400
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,31}$")

@@ -9,8 +9,10 @@ import pytest
 
 from conftest import ROOT
 from mmode.cli import run_analyze
-from mmode.report import (JsonFormatter, MarkdownFormatter, TerminalFormatter,
-                          markdown_text, printable)
+from mmode.escaping import markdown_text, printable
+from mmode.markdown_report import MarkdownFormatter
+from mmode.report import JsonFormatter
+from mmode.terminal_report import TerminalFormatter
 from mmode.results import Report
 
 # An OSC window title, a screen clear, a right-to-left override, a one-byte C1 CSI, DEL
@@ -446,7 +448,7 @@ def test_the_summary_of_modes_meeting_along_surfaces():
     report.modes[2].dimension = 3
     report.singular_set = [SingularSetPart(["x"], 2, ["modes 1 and 3 meet"])]
     report.singular_points = report.singular_points[:1]
-    from mmode.report import summary
+    from mmode.wording import summary
     text = "\n".join(summary(report))
     assert "3 operation modes, of 3 (V3) and 1 (V1, V2) DOF" in text
     assert ("V1 and V3 meet along the 2-dimensional part S1 of the singular set (the DOF "

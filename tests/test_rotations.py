@@ -19,7 +19,8 @@ from mmode import analysis, rotations
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_BAD_INPUT, SpecError
 from mmode.expectations import compare
-from mmode.report import MarkdownFormatter, TerminalFormatter
+from mmode.markdown_report import MarkdownFormatter
+from mmode.terminal_report import TerminalFormatter
 from mmode.results import Report
 from mmode.singular import find_singular
 from mmode.spec import load_spec, parse_spec_text
