@@ -7,7 +7,7 @@ It has its own Jinja environment, autoescaped (not the Singular-script environme
 ``report``
     the report's JSON dict (:meth:`Report.to_json`): every number and word it shows
     that is not listed below comes from there;
-``summary``: list[str], the analysis in sentences (:func:`mmode.report.summary`);
+``summary``: list[str], the analysis in sentences (:func:`mmode.wording.summary`);
 ``glossary``: str;
 ``angle_names``: list[str], the joint angles' names (empty without ``angles``);
 ``held``: list[str], per mode what it keeps fixed ('' if nothing read off);
@@ -33,9 +33,11 @@ from pathlib import Path
 
 import jinja2
 
-from .report import (GLOSSARY, Formatter, _real_lines_words, held_constant, printable,
-                     summary)
-from .results import Report, angle_name, joint_angles
+from .derived import angle_name, joint_angles
+from .escaping import printable
+from .report import Formatter
+from .results import Report
+from .wording import GLOSSARY, _real_lines_words, held_constant, summary
 
 SCRIPTS_HINT = ("The JSON report does not keep the Singular scripts: run `mmode analyze "
                 "SPEC --keep-scripts DIR --format html`, or `mmode report RESULT.json "
