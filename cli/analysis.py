@@ -83,7 +83,8 @@ STAGES = (
           wanted=lambda ctx, o: o.decomposition is not None, after_a_limit=True,
           missed="the operation modes"),
     Stage("find_points", "singular points", "points",
-          lambda ctx, o: find_points(ctx, o.decomposition)),
+          lambda ctx, o: find_points(ctx, o.decomposition),
+          missed="the singular points and the local analysis there"),
     Stage("analyse_points", "tangent cones and intersection multiplicities", "local",
           lambda ctx, o: analyse_points(ctx, o.decomposition, o.points)),
     Stage("confirm_multiplicities", "intersection multiplicities over number fields, "
@@ -115,12 +116,14 @@ def run_stages(ctx: Context, stages=STAGES) -> tuple[Outputs, str, str | None]:
     for stage in stages:
         if failure is not None and not stage.after_a_limit:
             continue
+        # after a failed step the cheap stages still run, without progress lines
+        quiet = failure is not None
         if not stage.wanted(ctx, outs):
-            if not stage.quiet_when_idle:
+            if not stage.quiet_when_idle and not quiet:
                 say(f"{stage.title} ...")
                 say(f"{stage.title}: 0.00 s")
             continue
-        outs, error = _run_one(ctx, stage, outs, say)
+        outs, error = _run_one(ctx, stage, outs, (lambda text: None) if quiet else say)
         if failure is None:
             failure = error
         elif error is not None:  # an extra after a limit: said, not the run's end
@@ -144,8 +147,9 @@ def _run_one(ctx: Context, stage: Stage, outs: Outputs, say):
         if s.output is not None:
             outs = replace(outs, **{stage.output: s.output})
         outs = _note(outs, stage.output, s.not_computed, always=True)
-    except (ResourceLimit, SingularFailed) as e:
+    except (ResourceLimit, SingularFailed) as e:  # nothing of it kept: said so
         error = e
+        outs = _note(outs, stage.output, (stage.missed or f"the {stage.title}",))
     finally:
         if beating is not None:
             beating.set()

@@ -29,14 +29,19 @@ def build_report(ctx: Context, outs: Outputs, status: str = "ok",
     points_found = outs.points is not None
     not_computed = list(dec.not_computed if dec else ())
     not_computed += outs.stopped.get("decomposition", ())
+    shown_as_parts = [KEPT_AS_PARTS] if dec and dec.zero_dimensional and not points_found else []
+    if "decomposition" in outs.stopped:  # said before the operation modes counted after it
+        not_computed += shown_as_parts
     not_computed += images.not_computed if images else ()
     not_computed += outs.stopped.get("images", ())
     not_computed += outs.stopped.get("points", ())
-    if dec and dec.zero_dimensional and not points_found:
-        not_computed.append(KEPT_AS_PARTS)
+    if "decomposition" not in outs.stopped:
+        not_computed += shown_as_parts
     local = outs.local
     not_computed += local.not_computed if local else ()
     not_computed += outs.real.not_computed if outs.real else ()
+    for name in ("local", "confirmations", "real", "samples"):  # stages that stopped
+        not_computed += outs.stopped.get(name, ())
     real = outs.real
     return Report(
         status=status,

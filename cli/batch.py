@@ -242,6 +242,11 @@ def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None
         except ValueError:
             return SpecResult(spec, "internal-error", EXIT_INTERNAL, seconds,
                               message="the analysis printed no JSON report")
+    elif proc.returncode == EXIT_SINGULAR and stdout.strip():
+        try:  # a failed step: the report of what finished before it
+            report = json.loads(stdout)
+        except ValueError:
+            report = None
     if proc.returncode == EXIT_LIMIT:
         status = report.get("status", "timeout")
     elif proc.returncode < 0 or proc.returncode >= 128:

@@ -46,6 +46,8 @@ def confirm_multiplicities(ctx: Context, dec: Decomposition, points: Points,
         except Stopped as s:
             out[k] = s.output
             raise Stopped(s.cause, Confirmations(frozen_map(out))) from None
+        except SingularFailed as e:  # unreadable output: the orbits confirmed are kept
+            raise Stopped(e, Confirmations(frozen_map(out))) from None
     return Confirmations(frozen_map(out))
 
 

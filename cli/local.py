@@ -23,7 +23,7 @@ import threading
 from dataclasses import dataclass, field
 
 from .context import Context, Stopped, as_values
-from .errors import MmodeError, ResourceLimit
+from .errors import MmodeError, ResourceLimit, SingularFailed
 from .facts import Decomposition, LocalResults, Orbit, PointLocal, Points, frozen_map
 from .formulations import formulations, race
 from .intersections import read_pair, route_note
@@ -57,22 +57,28 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points) -> LocalRes
     forms = formulations(ctx, dec)
     found = _Found()
     first = [k for k, o in enumerate(orbits) if not o.check]
-    failure = _run_points(ctx, dec, orbits, pairs, contexts, forms, first, found)
     least: dict[int, int] = {}
-    if not failure:
-        firsts = {o.generic_of: k for k, o in enumerate(orbits) if not o.check and o.generic_of}
-        for k, o in enumerate(orbits):
-            if o.check and o.generic_of in firsts and \
-                    least_values(dec, found.at.get(firsts[o.generic_of])):
-                least[firsts[o.generic_of]] = k
-        failure = _run_points(ctx, dec, orbits, pairs, contexts, forms,
-                              [k for k, o in enumerate(orbits)
-                               if o.check and k not in least.values()], found)
+    try:
+        failure = _run_points(ctx, dec, orbits, pairs, contexts, forms, first, found)
+        if not failure:
+            firsts = {o.generic_of: k for k, o in enumerate(orbits)
+                      if not o.check and o.generic_of}
+            for k, o in enumerate(orbits):
+                if o.check and o.generic_of in firsts and \
+                        least_values(dec, found.at.get(firsts[o.generic_of])):
+                    least[firsts[o.generic_of]] = k
+            failure = _run_points(ctx, dec, orbits, pairs, contexts, forms,
+                                  [k for k, o in enumerate(orbits)
+                                   if o.check and k not in least.values()], found)
+    except SingularFailed as e:  # unreadable output: the points read before it are kept
+        failure = e
+        found.not_computed.append("the local analysis at the points not read before "
+                                  f"step {e.step} failed")
     result = LocalResults(at=frozen_map(found.at), least=frozen_map(least),
                           real_motions=frozenset(found.real_motions),
                           not_computed=tuple(found.not_computed))
     if failure:
-        deferred = [p.id for k, facts in found.at.items() if facts.deferred
+        deferred = [p.id for k, facts in sorted(found.at.items()) if facts.deferred
                     for p in orbits[k].points]
         if deferred:
             result = LocalResults(

@@ -12,7 +12,7 @@ import random
 from fractions import Fraction
 
 from . import numberfield as nf
-from .context import Context
+from .context import Context, Stopped, as_values
 from .errors import ResourceLimit, SingularFailed, StepTimeout
 from .facts import Decomposition, LocalResults, RealFacts, frozen_map
 from .points import candidates, random_planes, univariate
@@ -44,6 +44,14 @@ def certify_real_motions(ctx: Context, dec: Decomposition,
     # height 1), where a random plane's can cost ten times more.
     tries = {k: [coordinate_planes(mode.dimension, t) for t in range(min(n, 4))] +
              [random_planes(ctx, rng, mode.dimension)] for k, mode in todo}
+    try:
+        _rounds(ctx, todo, tries, real, n)
+    except (ResourceLimit, SingularFailed) as e:  # the real motions found so far are kept
+        raise Stopped(e, RealFacts(real_motion=frozen_map(real))) from None
+    return RealFacts(real_motion=frozen_map(real))
+
+
+def _rounds(ctx: Context, todo, tries, real: dict, n: int) -> None:
     # One round of sections per try, each for the modes still undecided: most modes
     # show a real point on the first, and a warm Singular makes a round cheap.
     for round_ in range(max(len(t) for t in tries.values())):
@@ -68,7 +76,6 @@ def certify_real_motions(ctx: Context, dec: Decomposition,
                 raise StepTimeout("real motions: the real roots", ctx.options.timeout) from None
             if found and v[f"msection.{s}.avoids_singular_locus"] == "1":
                 real[mode.id] = True
-    return RealFacts(real_motion=frozen_map(real))
 
 
 def certify_real_points(ctx: Context, dec: Decomposition, facts: RealFacts) -> RealFacts:
@@ -100,10 +107,10 @@ def certify_real_points(ctx: Context, dec: Decomposition, facts: RealFacts) -> R
     except ResourceLimit as e:
         v = ctx.log.stopped(e)
     except SingularFailed as e:  # an extra: the modes stay undecided, the report stands
-        v, message = {}, f"the real-points certificate failed: {e.message()}"
+        v, message = as_values({}, "realpoints"), f"the real-points certificate failed: {e.message()}"
     cut_off = []
     for k, (_, mode) in enumerate(todo, start=1):
-        count = int(v.get(f"nearest.{k}.count", -1))
+        count = v.int(f"nearest.{k}.count", -1)
         keys = [f"nearest.{k}.{m}" for m in range(1, count + 1)]
         if v.get(f"nearest.{k}.done") != "1":
             cut_off.append(mode.id)  # not finished: left undecided, and said so
