@@ -126,6 +126,7 @@ def singular_points(ctx: Context, outs: Outputs) -> list[SingularPoint]:
     local = outs.local or LocalResults()
     at = in_force(outs)
     shown = compare_sections(points, at, dict(local.least), ctx.mechanism.variables)
+    orbit_images = outs.images.orbits if outs.images else {}
     out = []
     for number, orbit in enumerate(points.orbits, start=1):
         if orbit.check:
@@ -144,7 +145,8 @@ def singular_points(ctx: Context, outs: Outputs) -> list[SingularPoint]:
                 sources=list(source.sources), generic_point_of=source.generic_of,
                 section=(view.section if view else source.route) or None,
                 section_planes=[[ctx.mechanism.variables[i], c] for i, c in source.section],
-                second_section_agrees=view.second_section_agrees if view else None)
+                second_section_agrees=view.second_section_agrees if view else None,
+                orbit_images=[] if source.generic_of else list(orbit_images.get(number, ())))
             if facts is not None:
                 point.modes = list(facts.modes)
                 point.multiplicity = facts.multiplicity

@@ -101,7 +101,8 @@ def analyze(spec, output_format, wide, keep_scripts, plots_dir, plot_axes, sampl
     singular points, tangent cones and intersection multiplicities.
 
     Exit status: 0 done, 1 internal error, 2 bad input, 3 Singular missing or
-    failed, 4 a time or memory limit hit (the partial report is still written),
+    a run failed (the report of what finished before it is still written),
+    4 a time or memory limit hit (the partial report is still written),
     128+N killed by signal N (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP)."""
     if progress is None:
         progress = sys.stderr.isatty()

@@ -45,10 +45,20 @@ def confirm_multiplicities(ctx: Context, dec: Decomposition, points: Points,
             out[k] = _confirm(ctx, dec, points.orbits[k], facts, number, forms)
         except Stopped as s:
             out[k] = s.output
-            raise Stopped(s.cause, Confirmations(frozen_map(out))) from None
+            raise Stopped(s.cause, Confirmations(frozen_map(out)),
+                          _left(points, local, kept[number:])) from None
         except SingularFailed as e:  # unreadable output: the orbits confirmed are kept
-            raise Stopped(e, Confirmations(frozen_map(out))) from None
+            raise Stopped(e, Confirmations(frozen_map(out)),
+                          _left(points, local, kept[number - 1:])) from None
     return Confirmations(frozen_map(out))
+
+
+def _left(points: Points, local: LocalResults, orbits: list[int]) -> list[str]:
+    """The note for the orbits whose deferred pairs the stage did not reach."""
+    ids = [p.id for k in orbits if k in local.at and local.at[k].deferred
+           for p in points.orbits[k].points]
+    return (["the intersection multiplicities left to the modular route at "
+             + ", ".join(ids)] if ids else [])
 
 
 def _confirm(ctx: Context, dec: Decomposition, orbit: Orbit, facts: PointLocal, number: int,

@@ -10,7 +10,8 @@ Exit statuses (documented in the README):
 0      analysis done
 1      internal error (a bug in mmode: please report it)
 2      bad input: the spec file or the command line
-3      Singular is missing, or a Singular run failed
+3      Singular is missing, or a Singular run failed (then the report of what the
+       steps before it found is still written, status ``failed``)
 4      a limit stopped a Singular run: time (``--timeout``, ``--max-time``) or
        memory (``--memory-limit``); partial results kept, the report's status
        says which (``timeout``, ``out-of-memory``)

@@ -72,6 +72,8 @@ class OperationImages:
 
     modes: Mapping = field(default_factory=lambda: EMPTY)  # mode id -> ({"negated": [...], "mode": j}, ...)
     parts: Mapping = field(default_factory=lambda: EMPTY)  # part number -> ({"negated": [...], "part": j}, ...)
+    # isolated orbit number (the zero-dimensional primes' order) -> ({"negated", "orbit"}, ...)
+    orbits: Mapping = field(default_factory=lambda: EMPTY)
     not_computed: tuple[str, ...] = ()
 
 

@@ -98,6 +98,9 @@ class SingularPoint:
     section: str | None = None
     section_planes: list = field(default_factory=list)  # [[variable, value]] of that section
     second_section_agrees: bool | None = None
+    # with rotations, an isolated point's orbit's image under each sign change as
+    # Singular found it (its prime mapped): [{"negated": [...], "orbit": j}]
+    orbit_images: list = field(default_factory=list)
 
 
 @dataclass
@@ -114,7 +117,7 @@ class SingularSetPart:
 
 @dataclass
 class Report:
-    status: str  # "ok", "timeout" or "out-of-memory"
+    status: str  # "ok", "timeout", "out-of-memory" or "failed" (a Singular step failed)
     mechanism: dict
     variables: list[str]
     equations: list[str]
@@ -148,7 +151,7 @@ class Report:
         for point, p in zip(data["singular_points"], self.singular_points):
             # written where they say something (a generic point on a section): reports
             # without them read back to the same text
-            for key in ("section", "section_planes", "second_section_agrees"):
+            for key in ("section", "section_planes", "second_section_agrees", "orbit_images"):
                 if point[key] in (None, []):
                     del point[key]
             point["numeric_values"] = [numeric_value(z) for z in p.numeric]

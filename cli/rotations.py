@@ -45,9 +45,11 @@ def count_operation_modes(ctx, dec, *, zero_dimensional_as_parts: bool = False):
     index = {name: k + 1 for k, name in enumerate(m.variables)}
     signs = [[index[name] for name in group] for group in m.rotations]
     parts = dec.parts + (dec.zero_dimensional if zero_dimensional_as_parts else ())
+    orbits = () if zero_dimensional_as_parts else dec.zero_dimensional
     try:
         v = ctx.run("orbits.sing.j2", "rotations", modes=[ctx.text(g.ideal) for g in dec.modes],
-                    parts=[ctx.text(part.ideal) for part in parts], signs=signs)
+                    parts=[ctx.text(part.ideal) for part in parts],
+                    orbits=[ctx.text(o.ideal) for o in orbits], signs=signs)
     except ResourceLimit as e:
         # The modes stand without it; later stages say if the whole run is out of time.
         ctx.log.stopped(e)
@@ -55,6 +57,7 @@ def count_operation_modes(ctx, dec, *, zero_dimensional_as_parts: bool = False):
                                              "poses under q -> -q)",))
     mode_images = {mode.id: [] for mode in dec.modes}
     part_images = {i: [] for i in range(1, len(parts) + 1)}
+    orbit_images = {i: [] for i in range(1, len(orbits) + 1)}
     for k, group in enumerate(m.rotations, start=1):
         images = [_image(v, f"sign.{k}.mode.{i}") for i in range(1, len(dec.modes) + 1)]
         if 0 in images:
@@ -70,8 +73,13 @@ def count_operation_modes(ctx, dec, *, zero_dimensional_as_parts: bool = False):
             image = _image(v, f"sign.{k}.part.{i}")
             if image:  # else the part's image was not computed (a time limit upstream)
                 part_images[i].append({"negated": list(group), "part": image})
+        for i in orbit_images:
+            image = _image(v, f"sign.{k}.orbit.{i}")
+            if image:  # the points of orbit i go to those of orbit image
+                orbit_images[i].append({"negated": list(group), "orbit": image})
     return OperationImages(modes=frozen_map({k: tuple(x) for k, x in mode_images.items()}),
-                           parts=frozen_map({k: tuple(x) for k, x in part_images.items()}))
+                           parts=frozen_map({k: tuple(x) for k, x in part_images.items()}),
+                           orbits=frozen_map({k: tuple(x) for k, x in orbit_images.items()}))
 
 
 def _image(v: dict, key: str) -> int:
@@ -140,9 +148,12 @@ IMAGE_TOLERANCE = 1e-8  # relative; the numeric values carry 12 digits
 
 def point_images(report) -> list[list[dict]]:
     """Per singular point, its image under q -> -q on each rotation group: the point
-    whose values are its own with that group's signs changed, {negated, point}
-    (compared numerically; the sign change permutes the singular points of a system
-    it leaves invariant)."""
+    whose values are its own with that group's signs changed, {negated, point}.  Where
+    Singular mapped the point's orbit (its zero-dimensional prime, ``orbit_images``),
+    the image is looked for in that orbit only: exactly the point when the orbit has
+    one, else the conjugate whose values match; otherwise (a report without them)
+    among all points, by values (the sign change permutes the singular points of a
+    system it leaves invariant)."""
     groups = [g["variables"] for g in rotation_groups(report)]
     values = [[numeric_value(z) for z in p.numeric] for p in report.singular_points]
     out = []
@@ -151,9 +162,16 @@ def point_images(report) -> list[list[dict]]:
         for group in groups:
             negated = {report.variables.index(n) for n in group if n in report.variables}
             want = [[-z[0], -z[1]] if k in negated else z for k, z in enumerate(own)]
-            match = next((q.id for q, theirs in zip(report.singular_points, values)
-                          if (q.generic_point_of is None) == (p.generic_point_of is None)
-                          and _same_values(want, theirs)), None)
+            orbit = next((image["orbit"] for image in p.orbit_images
+                          if image["negated"] == list(group)), None)
+            among = [(q, theirs) for q, theirs in zip(report.singular_points, values)
+                     if (q.generic_point_of is None) == (p.generic_point_of is None)
+                     and (orbit is None or q.orbit == orbit)]
+            if orbit is not None and len(among) == 1:
+                match = among[0][0].id  # the orbit's one point: exact
+            else:
+                match = next((q.id for q, theirs in among if _same_values(want, theirs)),
+                             None)
             if match is not None:
                 images.append({"negated": list(group), "point": match})
         out.append(images)

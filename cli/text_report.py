@@ -135,8 +135,9 @@ class _TextFormatter(Formatter):
         points = report.singular_points
         if not points and report.modes:
             out += ["", self.subheading.format("Singular points")]
+            stop = "the step that failed" if report.status == "failed" else "the limit"
             out.append("none" + ("" if report.status == "ok" and not report.not_computed
-                                 else " found before the limit (see Not computed)")
+                                 else f" found before {stop} (see Not computed)")
                        + ("" if report.singular_set else
                           ": every mode is smooth and no two modes meet"
                           if report.status == "ok" else ""))

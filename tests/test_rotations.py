@@ -6,6 +6,7 @@ Expected values are derived by hand in the golden specs' descriptions
 """
 
 import io
+from fractions import Fraction
 import json
 
 import time
@@ -319,3 +320,45 @@ def test_parts_of_the_singular_set_that_are_the_same_poses():
     text = _terminal(data)
     assert ("The 2 curves and surfaces of the singular set are 1 set of configurations "
             f"(q and -q are the same pose): S{min(plus, minus)} = S{max(plus, minus)}.") in text
+
+
+# --- the singular points' images: their orbits mapped by Singular, exactly ---
+
+def _replayed(case: str) -> dict:
+    from mmode.singular import Replay, Singular
+    folder = GOLDEN / case / "recorded"
+    options = analysis.Options(Singular("replay"), runner=Replay.of_recording(folder))
+    return analysis.analyze(load_spec(GOLDEN / case / "spec.yaml"), options).to_json()
+
+
+def test_a_galois_orbit_goes_to_the_orbit_of_its_negated_prime():
+    # By hand: the isolated points (0, 1/2, +-sqrt(3)/2, 0) are one orbit over Q, the
+    # prime (q0, q3, 2 q1 - 1, 4 q2^2 - 3); q -> -q maps it to (q0, q3, 2 q1 + 1,
+    # 4 q2^2 - 3), the orbit of (0, -1/2, +-sqrt(3)/2, 0); within it the conjugate with
+    # q2 = -sqrt(3)/2 goes to the one with q2 = +sqrt(3)/2.
+    report = _replayed("unit-quaternion-great-circle-and-two-small-circles")
+    points = {p["id"]: p for p in report["singular_points"]}
+    by_coordinates = {tuple(p["coordinates"]): p for p in points.values()}
+    first = by_coordinates[("0", "1/2", "-sqrt(3)/2", "0")]
+    image = by_coordinates[("0", "-1/2", "sqrt(3)/2", "0")]
+    group = ["q0", "q1", "q2", "q3"]
+    assert first["orbit_images"] == [{"negated": group, "orbit": image["orbit"]}]
+    assert first["orbit"] != image["orbit"]
+    assert first["images"] == [{"negated": group, "point": image["id"]}]
+
+
+def test_each_rational_point_goes_to_the_point_with_its_coordinates_negated():
+    # By hand: the sign change on a group negates exactly that group's coordinates;
+    # every image Singular names must be the point with those exact coordinates.
+    report = _replayed("two-half-angle-rotations-equal-cosines")
+    variables = report["variables"]
+    points = {p["id"]: p for p in report["singular_points"]}
+    for p in points.values():
+        assert len(p["orbit_images"]) == 2
+        for orbit_image, image in zip(p["orbit_images"], p["images"]):
+            negated = {variables.index(v) for v in orbit_image["negated"]}
+            want = [str(-Fraction(c)) if k in negated else c
+                    for k, c in enumerate(p["coordinates"])]
+            assert [str(Fraction(c)) for c in points[image["point"]]["coordinates"]] == \
+                [str(Fraction(c)) for c in want]
+            assert points[image["point"]]["orbit"] == orbit_image["orbit"]
