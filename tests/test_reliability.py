@@ -1,6 +1,7 @@
 """Whatever stops mmode stops its Singular; limits of time and memory; clean errors
 for bad options.  Real Singular wherever a Singular process is involved."""
 
+import dataclasses
 import os
 import signal
 import stat
@@ -134,6 +135,37 @@ def test_a_bad_spec_is_said_first_where_singular_is_missing(capsys, tmp_path, mo
     status = run_analyze(FIXTURES / "undefined-symbol.yaml")
     assert status == 2
     assert "undefined symbol" in capsys.readouterr().err
+
+
+def test_a_step_that_fails_midway_writes_what_finished_and_exits_3(capsys, monkeypatch):
+    """The pipeline's report of a failed step (status failed, the modes found before
+    it) is written, its message is one line on stderr, and the exit status is 3."""
+    import json
+    from mmode import analysis
+    from mmode.singular import Replay, Runner
+    case = ROOT / "tests" / "golden" / "parabola-and-tangent-line"
+    replay = Replay.of_recording(case / "recorded")
+
+    def garbled(singular, script, *, step, **kw):
+        if step.endswith("-points"):
+            from mmode.errors import SingularFailed
+            raise SingularFailed(step, "garbage in its output")
+        return replay.run(singular, script, step=step, **kw)
+
+    real_analyze = analysis.analyze
+    monkeypatch.setattr(analysis, "analyze", lambda mechanism, options: real_analyze(
+        mechanism, dataclasses.replace(options, runner=Runner(garbled, replay.first))))
+    status = run_analyze(case / "spec.yaml", output_format="json")
+    captured = capsys.readouterr()
+    report = json.loads(captured.out)
+    assert status == 3
+    assert report["status"] == "failed" and len(report["modes"]) == 2
+    assert report["not_computed"] == [
+        "the singular points and the local analysis there",
+        "the coordinates of the points of the dimension-0 parts and the local analysis there"]
+    assert [p["dimension"] for p in report["singular_set"]] == [0]  # the prime, unsplit
+    assert captured.err.count("\n") == 1 and "02-points" in captured.err
+    assert "garbage in its output" in captured.err
 
 
 def test_a_broken_singular_is_named(capsys, tmp_path):
