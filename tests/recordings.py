@@ -79,6 +79,7 @@ def _sticky_runner(previous: set[str]):
 def record(case: Path, fresh: bool = False) -> None:
     from mmode import analysis
     from mmode.singular import LIVE, find_singular
+    from mmode.singular.runner import script_digest
     from mmode.spec import load_spec
     spec = case / "spec.yaml"
     folder = case / "recorded"
@@ -93,8 +94,12 @@ def record(case: Path, fresh: bool = False) -> None:
             raise SystemExit(f"{case.name}: status {report.status}: not recorded")
         shutil.rmtree(folder, ignore_errors=True)
         folder.mkdir()
+        digests = {}
         for step in report.to_json()["timings"]["runs"]:
             shutil.copy(Path(kept) / f"{step}.out", folder / f"{step}.out")
+            digests[step] = script_digest((Path(kept) / f"{step}.sing").read_text())
+        (folder / "scripts.json").write_text(json.dumps(digests, indent=1, sort_keys=True)
+                                             + "\n")
     data = normalised(report.to_json())
     (folder / "report.json").write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     (folder / "report.txt").write_text(normalised_text(terminal_text(report)))

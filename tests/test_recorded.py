@@ -76,3 +76,16 @@ def test_a_step_failing_midway_keeps_what_the_steps_before_it_found():
     assert report.status == "failed" and "points" in report.message
     assert len(report.modes) == len(expected["modes"]) > 0
     assert report.singular_points == []
+
+
+def test_a_recording_of_another_script_is_refused():
+    """A template change leaves the recorded output stale: the replay says so (a failed
+    step) instead of answering the new script with the old output."""
+    from mmode.singular.runner import script_digest
+    case = RECORDED[0]
+    recorded = Replay.of_recording(case / "recorded")
+    step = sorted(recorded.winners)[0]
+    replay = Replay(recorded.folder, recorded.winners, {step: script_digest("quit;\n")})
+    assert replay.run(Singular("replay"), "quit;\n", step=step, timeout=10).values
+    with pytest.raises(SingularFailed, match="recorded output is of another script"):
+        replay.run(Singular("replay"), "// another script\nquit;\n", step=step, timeout=10)
