@@ -29,8 +29,9 @@ def decompose(ctx: Context) -> Decomposition:
         if not values.get("modes.count"):
             raise Stopped(e, None, ["the motion modes"]) from None
         try:
-            if algorithm == "auto":  # the race's runner that printed most: its step's suffix
-                algorithm = e.step.rsplit("-", 1)[-1]
+            if algorithm == "auto":  # the race's runner that printed most
+                algorithm = next((alg for alg in (*PORTFOLIO, "minAssSplit")
+                                  if e.step.endswith(f"-{alg}")), algorithm)
             found = read_decomposition(ctx, values, algorithm)
         except (KeyError, SingularFailed):
             raise Stopped(e, None, ["the motion modes"]) from None
@@ -59,14 +60,14 @@ def _run(ctx: Context) -> tuple[str, Values]:
         # Two runners for two cores: where the split applies it replaces minAssGTZ,
         # which did not finish on any such system here (the Tsai 3-UPU).
         algorithms = ("minAssSplit", "minAssChar") if split else PORTFOLIO
-        scripts = {f"{step}-{alg}": ctx.script("decompose.sing.j2", f"{step}-{alg}",
-                                               algorithm=alg, sub_algorithm=sub_algorithm(alg),
-                                               **common)
-                   for alg in algorithms}
+        runners = {f"{step}-{alg}": alg for alg in algorithms}
+        scripts = {label: ctx.script("decompose.sing.j2", label, algorithm=alg,
+                                     sub_algorithm=sub_algorithm(alg), **common)
+                   for label, alg in runners.items()}
         label, result = options.runner.first(options.singular, scripts,
                                              timeout=options.timeout,
                                              keep_dir=options.keep_dir)
-        return label.rsplit("-", 1)[1], ctx.log.record(result)
+        return runners[label], ctx.log.record(result)
     if options.algorithm == "minAssSplit" and not split:
         raise SpecError([f"{ctx.mechanism.path}: --decomposition minAssSplit needs variables "
                          "that enter the equations linearly"])
