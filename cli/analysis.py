@@ -360,9 +360,17 @@ def linear_split(equations: list[Poly], names: list[str]) -> dict | None:
     return {"variables": [names[j] for j in chosen], "rows": rows[:len(chosen)]}
 
 
-def _candidates(n: int) -> list[Poly]:
-    """Linear forms to try as primitive elements: the variables, then mixtures."""
+def _candidates(n: int, small: bool = False) -> list[Poly]:
+    """Linear forms to try as primitive elements: the variables, then mixtures; or
+    (small) the variables, then v_i +- v_j, then v_i +- 2 v_j and 2 v_i +- v_j (i < j),
+    among which points.sing.j2 takes the one of the smallest field."""
     forms = [Poly.var(n, i) for i in range(n)]
+    if small:
+        pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+        for weights in ([(1, 1), (1, -1)], [(1, 2), (1, -2), (2, 1), (2, -1)]):
+            forms += [Poly.var(n, i).scale(p) + Poly.var(n, j).scale(q)
+                      for i, j in pairs for p, q in weights]
+        return forms
     for k in range(2, 8):
         p = Poly(n)
         for i in range(n):
@@ -429,7 +437,8 @@ def find_points(a: Analysis) -> Analysis:
                   primes=[_ideal_text(a, o.prime) for o in a.orbits], sections=sections,
                   modes=[_ideal_text(a, m) for m in a.mode_ideals] if sections else [],
                   others=others if sections else [], other_parts=other_parts,
-                  mode_sections=[], candidates=_ideal_text(a, _candidates(n)))
+                  mode_sections=[], candidates=_ideal_text(a, _candidates(n)),
+                  small_forms=_ideal_text(a, _candidates(n, small=True)))
     except ResourceLimit:
         if a.singular_set:
             a.not_computed.append("generic points of the positive-dimensional parts of the "

@@ -6,13 +6,16 @@ import re
 from fractions import Fraction
 
 import pytest
+import sympy as sp
 
 from conftest import ROOT
 from helpers import analyze_json
-from mmode.analysis import Orbit, section_values
+from mmode import numberfield as nf
+from mmode.analysis import Orbit, _candidates, section_values
 from mmode.errors import SingularFailed
 from mmode.expectations import compare_along
 from mmode.local import merge_sections
+from mmode.polynomials import to_singular
 from mmode.render import render_script
 from mmode.results import Field, IntersectionMultiplicity, SingularPoint
 from mmode.singular import find_singular, run_singular
@@ -21,14 +24,22 @@ from mmode.spec import load_spec
 NAMES = ["v1", "v2", "v3"]
 
 
+def _forms(small):
+    return [to_singular(p, NAMES) for p in _candidates(len(NAMES), small=small)]
+
+
 def _run_points(prime, dimension, tries=(), values=None, modes=(), others=(),
-                other_parts=()):
-    section = {"prime": prime, "dimension": dimension, "tries": list(tries),
-               "values": section_values(dimension) if values is None else values}
+                other_parts=(), primes=(), small=False):
+    sections = [] if prime is None else [
+        {"prime": prime, "dimension": dimension, "tries": list(tries),
+         "values": section_values(dimension) if values is None else values}]
+    # small: as find_points asks (the field chosen among small forms), else the first
+    # of the variables that separates the points
     script = render_script("points.sing.j2", step="sections", mmode_version="test", names=NAMES,
-                           primes=[], sections=[section], modes=list(modes),
+                           primes=list(primes), sections=sections, modes=list(modes),
                            others=list(others), other_parts=list(other_parts),
-                           mode_sections=[], candidates=NAMES)
+                           mode_sections=[], candidates=_forms(False) if small else NAMES,
+                           small_forms=_forms(True) if small else None)
     return run_singular(find_singular(), script, step="sections", timeout=60).values
 
 
@@ -189,6 +200,75 @@ def test_along_mismatches_are_reported():
     (mismatch,) = compare_along(wrong, report)
     assert mismatch.key == "along[1]"
     assert compare_along([], report)[0].key == "along"
+
+
+# --- the primitive element: the smallest field among small linear forms ---
+
+def _field(shape_text, generators):
+    """From a shape basis m(T), v_i - g_i(T): the monic integral minimal polynomial of
+    a = D*T (as mmode writes it, lowest degree first), and the g_i reduced modulo m,
+    checked (sympy, exactly) to give deg m distinct zeros of the generators."""
+    T, *vs = sp.symbols("T " + " ".join(NAMES))
+    basis = [sp.sympify(g) for g in shape_text.split(",")]
+    (m,) = [g for g in basis if g.free_symbols <= {T}]
+    coords = {v: sp.solve(g, v)[0] for g in basis for v in vs if v in g.free_symbols}
+    assert sp.degree(sp.gcd(m, sp.diff(m, T)), T) == 0  # squarefree: distinct points
+    for g in generators:
+        assert sp.rem(sp.expand(sp.sympify(g).subs(coords)), m, T) == 0, g
+    coeffs = [sp.Rational(c) for c in reversed(sp.Poly(m, T).all_coeffs())]
+    monic = nf.rescale(coeffs, nf.integral_scaling(coeffs))
+    return [int(c) for c in monic], {str(v): c for v, c in coords.items()}, m
+
+
+@pytest.mark.singular
+def test_the_primitive_element_of_the_smallest_field_is_taken():
+    # Isolated points (by hand): v1 = 1000 +- sqrt 2, v2 = 2 v1 - 1000 = 1000 +- 2 sqrt 2.
+    # The first variable, v1, separates them, with minimal polynomial a^2 - 2000 a +
+    # 999998 (v1 - 1000 = +-sqrt 2); v1 - v2 = -+sqrt 2 has a^2 - 2, the least of the
+    # forms (v1 + v2 = 2000 +- 3 sqrt 2 is bigger; 2 v1 - v2 = 1000 separates nothing).
+    # A rational point keeps the first variable.
+    prime = ["v1^2-2000*v1+999998", "v2-2*v1+1000", "v3"]
+    point = ["v1-1", "v2+2", "v3"]
+    old = _run_points(None, 0, primes=[prime, point])
+    new = _run_points(None, 0, primes=[prime, point], small=True)
+    assert _field(old["prime.1.shape"], prime)[0] == [999998, -2000, 1]
+    assert _field(new["prime.1.shape"], prime)[0] == [-2, 0, 1]
+    assert new["prime.2.shape"] == old["prime.2.shape"]
+    assert _field(new["prime.2.shape"], point)[0] == [-1, 1]  # T = v1 = 1
+
+
+@pytest.mark.singular
+def test_a_section_point_gets_the_smallest_field():
+    # The unit-quaternion Tsai's section (issue 10) in three variables: the curve 8 v1^2 =
+    # 9 + v3, 24 v2^2 = v3 - 1, cut by v3 = 0 (tried first, kept second: v3 = -1 gives
+    # points of degree 2, v1 = +-1, 12 v2^2 = -1).  On v3 = 0, four points v1 =
+    # +-3/(2 sqrt 2), v2 = +-i/(2 sqrt 6), over Q(sqrt 2, sqrt -6); no variable separates
+    # them.  For x = v1 + v2: x^2 = 13/12 + 2 v1 v2, so (x^2 -
+    # 13/12)^2 = 4 (9/8)(-1/24) = -3/16 and x^4 - 13/6 x^2 + 49/36 = 0; a = 6x:
+    # a^4 - 78 a^2 + 1764.  (v1 + 2 v2 gives a^4 - 276 a^2 + 34596, 2 v1 + v2 a^4 -
+    # 1284 a^2 + 427716, v1 - v2 the same as v1 + v2: the earlier is kept.)
+    prime = ["8*v1^2-9-v3", "24*v2^2+1-v3"]
+    values = _run_points(prime, 1, small=True)
+    assert (values["section.1.1.values"], values["section.1.2.values"]) == ("-1", "0")
+    monic, coords, m = _field(values["section.1.2.shape"], prime + ["v3"])
+    assert monic == [1764, 0, -78, 0, 1]
+    T = sp.Symbol("T")
+    assert [sp.rem(sp.expand(coords[v] ** 2), m, T) for v in ("v1", "v2", "v3")] == [
+        sp.Rational(9, 8), sp.Rational(-1, 24), 0]
+
+
+@pytest.mark.singular
+def test_where_no_small_form_separates_the_first_mixture_that_does_is_taken():
+    # The 25 points of the grid {-2..2}^2 (v3 = 0): every v_i +- v_j, v_i +- 2 v_j and
+    # 2 v_i +- v_j takes some value twice (e.g. v1 + 2 v2 at (2, 0) and (0, 1)), and so do
+    # the mixtures 2 v1 + 3 v2 (at (-2, 1), (1, -1)) and 2 v1 + 4 v2; 2 v1 + 5 v2 (+ 17 v3)
+    # separates them (2 (a - a') = 5 (b' - b) needs |a - a'| = 5).
+    grid = [" * ".join(f"(v{i}{-k:+d})" for k in range(-2, 3)) for i in (1, 2)] + ["v3"]
+    values = _run_points(None, 0, primes=[grid], small=True)
+    T = sp.Symbol("T")
+    m = sp.sympify(values["prime.1.shape"].split(",")[0])
+    expected = sp.prod(T - 2 * a - 5 * b for a in range(-2, 3) for b in range(-2, 3))
+    assert sp.Poly(m, T).monic().as_expr() == sp.expand(expected)
 
 
 # --- small fields: no generic point over a field with big coefficients ---
