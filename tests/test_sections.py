@@ -278,13 +278,8 @@ def _small_field_cases():
     for path in sorted((ROOT / "mechanisms").glob("*.yaml")):
         limit = (load_spec(path).expected or {}).get("time_limit")
         marks = [pytest.mark.slow] if limit else []
-        if path.stem == "tsai-3upu-unit-quaternion":
-            # A known defect, left open in issue 10: on a coordinate section of one of its
-            # surfaces the primitive element's minimal polynomial is a^4 + 2172 a^2 +
-            # 5673924 (the section is small, the candidate linear form is not chosen for
-            # small coefficients). Not strict: which points the 60 s limit reaches varies.
-            marks.append(pytest.mark.xfail(reason="primitive element with a 7-digit "
-                                                  "minimal polynomial (issue 10 open)"))
+        # (the unit-quaternion Tsai's section of part 8 was over a^4 + 2172 a^2 + 5673924
+        # while the first separating form was taken; now a^4 - 78 a^2 + 1764)
         cases.append(pytest.param(path, limit, id=path.stem, marks=marks))
     # and the golden cases of this kind (a small 3-RPS-like one among them)
     cases += [pytest.param(p, None, id=p.parent.name) for p in ALONG_CASES]
@@ -296,6 +291,10 @@ def _small_field_cases():
 def test_generic_points_are_over_small_fields(spec, limit):
     options = {"timeout": float(limit), "max_time": float(limit)} if limit else {}
     report = analyze_json(spec, partial_ok=bool(limit), **options)
+    if report["singular_set"] and not any("generic points" in n for n in report["not_computed"]):
+        # every positive-dimensional part got its generic point (the test is not empty)
+        parts = {p["generic_point_of"] for p in report["singular_points"]}
+        assert parts - {None} == set(range(1, len(report["singular_set"]) + 1))
     for p in report["singular_points"]:
         if not p["generic_point_of"]:
             continue
@@ -305,6 +304,28 @@ def test_generic_points_are_over_small_fields(spec, limit):
         big = [int(n) for t in texts for n in re.findall(r"\d+", t) if int(n) > 10 ** 6]
         assert not big, (p["id"], texts)
         assert all(abs(Fraction(c)) <= 3 for _, c in p["section_planes"])
+
+
+@pytest.mark.singular
+def test_the_3rps_surface_is_analysed_on_a_small_coordinate_section():
+    # Issue 10: on the 3-RPS, dense random planes gave the modes' common surface a quartic
+    # field with 18-digit coefficients.  By hand (the spec's description): the surface is
+    # q0 = 0, q1 + q2 + q3 = 0, |q| = 1, with t2 - t3 = q2^2 - q3^2 - 2 q1 (q2 - q3) and
+    # t1 - t3 = q1^2 - 2 q1 q2 + 2 q2 q3 - q3^2 (legs 1 and 2).  On t2 = t3 = 0 the first
+    # is (q2 - q3)(q2 + q3 - 2 q1) = -3 (q2 - q3)(q2 + q3) = 0: q2 = -q3, q1 = 0,
+    # q3^2 = 1/2, t1 = -3/2 (over Q(sqrt 2)), or q2 = q3, q1 = -2 q3, q3^2 = 1/6, t1 = 9 q3^2
+    # = 3/2 (over Q(sqrt 6)); either pair is a generic point (the fibre has 4 points).
+    report = analyze_json(ROOT / "mechanisms" / "three-rps.yaml")
+    assert [part["dimension"] for part in report["singular_set"]] == [2]
+    points = [p for p in report["singular_points"] if p["generic_point_of"] == 1]
+    assert points and all(p["section_planes"] == [["t2", 0], ["t3", 0]] for p in points)
+    r2, r6 = 2 ** -0.5, 6 ** -0.5
+    by_field = {"a^2 - 2": {(0, 0, -r2, r2, -1.5, 0, 0), (0, 0, r2, -r2, -1.5, 0, 0)},
+                "a^2 - 6": {(0, -2 * r6, r6, r6, 1.5, 0, 0), (0, 2 * r6, -r6, -r6, 1.5, 0, 0)}}
+    (field,) = {p["field"]["minpoly"] for p in points}
+    got = {tuple(float(x) for x in p["numeric"]) for p in points}
+    assert {tuple(round(x, 9) for x in q) for q in got} == {
+        tuple(round(x, 9) for x in q) for q in by_field[field]}
 
 
 @pytest.mark.singular
