@@ -43,7 +43,8 @@ def find_points(ctx: Context, dec: Decomposition) -> Points:
                     primes=[ctx.text(o.ideal) for o in isolated], sections=sections,
                     modes=[ctx.text(m.ideal) for m in dec.modes] if sections else [],
                     others=others if sections else [], other_parts=other_parts,
-                    mode_sections=[], candidates=ctx.text(candidates(n)))
+                    mode_sections=[], candidates=ctx.text(candidates(n)),
+                    small_forms=ctx.text(candidates(n, small=True)))
     except ResourceLimit as e:
         ctx.log.stopped(e)
         raise Stopped(e, None, missed) from None
@@ -103,9 +104,17 @@ def _section_orbits(ctx: Context, v, k: int, part) -> list:
                                                                  start=1)]
 
 
-def candidates(n: int) -> list[Poly]:
-    """Linear forms to try as primitive elements: the variables, then mixtures."""
+def candidates(n: int, small: bool = False) -> list[Poly]:
+    """Linear forms to try as primitive elements: the variables, then mixtures; or
+    (small) the variables, then v_i +- v_j, then v_i +- 2 v_j and 2 v_i +- v_j (i < j),
+    among which points.sing.j2 takes the one of the smallest field."""
     forms = [Poly.var(n, i) for i in range(n)]
+    if small:
+        pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+        for weights in ([(1, 1), (1, -1)], [(1, 2), (1, -2), (2, 1), (2, -1)]):
+            forms += [Poly.var(n, i).scale(p) + Poly.var(n, j).scale(q)
+                      for i, j in pairs for p, q in weights]
+        return forms
     for k in range(2, 8):
         p = Poly(n)
         for i in range(n):

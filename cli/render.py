@@ -17,7 +17,9 @@ names, integers).  The context each script template expects:
     the modes, then the other parts and the zero-dimensional primes), other_parts:
     list[int] (each of others' part number, 0 for a zero-dimensional prime),
     mode_sections: list[{prime, hyperplanes, singular: list[list[str]]}] (real motion),
-    candidates: list[str] (linear forms tried as primitive elements)
+    candidates: list[str] (linear forms tried as primitive elements), small_forms:
+    list[str] (optional: the small forms among which the one of the smallest field is
+    taken, see points.candidates)
 ``realpoints.sing.j2``
     names, modes: list[{prime, singular: list[list[str]], centre: list[str]}],
     candidates
@@ -45,7 +47,8 @@ point and a loop in Singular over the pairs; results of the k-th point printed a
     The minimal reductions' random coefficients are drawn in Singular, seeded per point.
 ``orbits.sing.j2`` (the sign changes of rotation groups, cli/rotations.py)
     names, modes: list[list[str]] (the modes' primes), parts: list[list[str]] (the
-    positive-dimensional singular-set parts), signs: list[list[int]] (per rotation group,
+    positive-dimensional singular-set parts), orbits: list[list[str]] (the
+    zero-dimensional primes), signs: list[list[int]] (per rotation group,
     the 1-based places of its variables)
 ``sample.sing.j2`` (real points of the modes for the pictures, cli/sampling.py)
     names, modes: list[{prime, probes}], sections: list[(mode index, section index,

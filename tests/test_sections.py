@@ -7,14 +7,17 @@ from fractions import Fraction
 from types import SimpleNamespace
 
 import pytest
+import sympy as sp
 
 from conftest import ROOT
 from helpers import analyze_json
+from mmode import numberfield as nf
 from mmode.assemble import singular_points
 from mmode.errors import SingularFailed
 from mmode.expectations import compare_along
 from mmode.facts import Located, LocalResults, Orbit, Outputs, PointLocal, Points
-from mmode.points import section_values
+from mmode.points import candidates as _candidates, section_values
+from mmode.polynomials import to_singular
 from mmode.render import render_script
 from mmode.results import Field, IntersectionMultiplicity
 from mmode.singular import find_singular, run_singular
@@ -23,14 +26,22 @@ from mmode.spec import load_spec
 NAMES = ["v1", "v2", "v3"]
 
 
+def _forms(small):
+    return [to_singular(p, NAMES) for p in _candidates(len(NAMES), small=small)]
+
+
 def _run_points(prime, dimension, tries=(), values=None, modes=(), others=(),
-                other_parts=()):
-    section = {"prime": prime, "dimension": dimension, "tries": list(tries),
-               "values": section_values(dimension) if values is None else values}
+                other_parts=(), primes=(), small=False):
+    sections = [] if prime is None else [
+        {"prime": prime, "dimension": dimension, "tries": list(tries),
+         "values": section_values(dimension) if values is None else values}]
+    # small: as find_points asks (the field chosen among small forms), else the first
+    # of the variables that separates the points
     script = render_script("points.sing.j2", step="sections", mmode_version="test", names=NAMES,
-                           primes=[], sections=[section], modes=list(modes),
+                           primes=list(primes), sections=sections, modes=list(modes),
                            others=list(others), other_parts=list(other_parts),
-                           mode_sections=[], candidates=NAMES)
+                           mode_sections=[], candidates=_forms(False) if small else NAMES,
+                           small_forms=_forms(True) if small else None)
     return run_singular(find_singular(), script, step="sections", timeout=60).values
 
 
@@ -182,6 +193,75 @@ def test_along_mismatches_are_reported():
     assert compare_along([], report)[0].key == "along"
 
 
+# --- the primitive element: the smallest field among small linear forms ---
+
+def _field(shape_text, generators):
+    """From a shape basis m(T), v_i - g_i(T): the monic integral minimal polynomial of
+    a = D*T (as mmode writes it, lowest degree first), and the g_i reduced modulo m,
+    checked (sympy, exactly) to give deg m distinct zeros of the generators."""
+    T, *vs = sp.symbols("T " + " ".join(NAMES))
+    basis = [sp.sympify(g) for g in shape_text.split(",")]
+    (m,) = [g for g in basis if g.free_symbols <= {T}]
+    coords = {v: sp.solve(g, v)[0] for g in basis for v in vs if v in g.free_symbols}
+    assert sp.degree(sp.gcd(m, sp.diff(m, T)), T) == 0  # squarefree: distinct points
+    for g in generators:
+        assert sp.rem(sp.expand(sp.sympify(g).subs(coords)), m, T) == 0, g
+    coeffs = [sp.Rational(c) for c in reversed(sp.Poly(m, T).all_coeffs())]
+    monic = nf.rescale(coeffs, nf.integral_scaling(coeffs))
+    return [int(c) for c in monic], {str(v): c for v, c in coords.items()}, m
+
+
+@pytest.mark.singular
+def test_the_primitive_element_of_the_smallest_field_is_taken():
+    # Isolated points (by hand): v1 = 1000 +- sqrt 2, v2 = 2 v1 - 1000 = 1000 +- 2 sqrt 2.
+    # The first variable, v1, separates them, with minimal polynomial a^2 - 2000 a +
+    # 999998 (v1 - 1000 = +-sqrt 2); v1 - v2 = -+sqrt 2 has a^2 - 2, the least of the
+    # forms (v1 + v2 = 2000 +- 3 sqrt 2 is bigger; 2 v1 - v2 = 1000 separates nothing).
+    # A rational point keeps the first variable.
+    prime = ["v1^2-2000*v1+999998", "v2-2*v1+1000", "v3"]
+    point = ["v1-1", "v2+2", "v3"]
+    old = _run_points(None, 0, primes=[prime, point])
+    new = _run_points(None, 0, primes=[prime, point], small=True)
+    assert _field(old["prime.1.shape"], prime)[0] == [999998, -2000, 1]
+    assert _field(new["prime.1.shape"], prime)[0] == [-2, 0, 1]
+    assert new["prime.2.shape"] == old["prime.2.shape"]
+    assert _field(new["prime.2.shape"], point)[0] == [-1, 1]  # T = v1 = 1
+
+
+@pytest.mark.singular
+def test_a_section_point_gets_the_smallest_field():
+    # The unit-quaternion Tsai's section (issue 10) in three variables: the curve 8 v1^2 =
+    # 9 + v3, 24 v2^2 = v3 - 1, cut by v3 = 0 (tried first, kept second: v3 = -1 gives
+    # points of degree 2, v1 = +-1, 12 v2^2 = -1).  On v3 = 0, four points v1 =
+    # +-3/(2 sqrt 2), v2 = +-i/(2 sqrt 6), over Q(sqrt 2, sqrt -6); no variable separates
+    # them.  For x = v1 + v2: x^2 = 13/12 + 2 v1 v2, so (x^2 -
+    # 13/12)^2 = 4 (9/8)(-1/24) = -3/16 and x^4 - 13/6 x^2 + 49/36 = 0; a = 6x:
+    # a^4 - 78 a^2 + 1764.  (v1 + 2 v2 gives a^4 - 276 a^2 + 34596, 2 v1 + v2 a^4 -
+    # 1284 a^2 + 427716, v1 - v2 the same as v1 + v2: the earlier is kept.)
+    prime = ["8*v1^2-9-v3", "24*v2^2+1-v3"]
+    values = _run_points(prime, 1, small=True)
+    assert (values["section.1.1.values"], values["section.1.2.values"]) == ("-1", "0")
+    monic, coords, m = _field(values["section.1.2.shape"], prime + ["v3"])
+    assert monic == [1764, 0, -78, 0, 1]
+    T = sp.Symbol("T")
+    assert [sp.rem(sp.expand(coords[v] ** 2), m, T) for v in ("v1", "v2", "v3")] == [
+        sp.Rational(9, 8), sp.Rational(-1, 24), 0]
+
+
+@pytest.mark.singular
+def test_where_no_small_form_separates_the_first_mixture_that_does_is_taken():
+    # The 25 points of the grid {-2..2}^2 (v3 = 0): every v_i +- v_j, v_i +- 2 v_j and
+    # 2 v_i +- v_j takes some value twice (e.g. v1 + 2 v2 at (2, 0) and (0, 1)), and so do
+    # the mixtures 2 v1 + 3 v2 (at (-2, 1), (1, -1)) and 2 v1 + 4 v2; 2 v1 + 5 v2 (+ 17 v3)
+    # separates them (2 (a - a') = 5 (b' - b) needs |a - a'| = 5).
+    grid = [" * ".join(f"(v{i}{-k:+d})" for k in range(-2, 3)) for i in (1, 2)] + ["v3"]
+    values = _run_points(None, 0, primes=[grid], small=True)
+    T = sp.Symbol("T")
+    m = sp.sympify(values["prime.1.shape"].split(",")[0])
+    expected = sp.prod(T - 2 * a - 5 * b for a in range(-2, 3) for b in range(-2, 3))
+    assert sp.Poly(m, T).monic().as_expr() == sp.expand(expected)
+
+
 # --- small fields: no generic point over a field with big coefficients ---
 
 def _small_field_cases():
@@ -189,13 +269,8 @@ def _small_field_cases():
     for path in sorted((ROOT / "mechanisms").glob("*.yaml")):
         limit = (load_spec(path).expected or {}).get("time_limit")
         marks = [pytest.mark.slow] if limit else []
-        if path.stem == "tsai-3upu-unit-quaternion":
-            # A known defect, left open in issue 10: on a coordinate section of one of its
-            # surfaces the primitive element's minimal polynomial is a^4 + 2172 a^2 +
-            # 5673924 (the section is small, the candidate linear form is not chosen for
-            # small coefficients). Not strict: which points the 60 s limit reaches varies.
-            marks.append(pytest.mark.xfail(reason="primitive element with a 7-digit "
-                                                  "minimal polynomial (issue 10 open)"))
+        # (the unit-quaternion Tsai's section of part 8 was over a^4 + 2172 a^2 + 5673924
+        # while the first separating form was taken; now a^4 - 78 a^2 + 1764)
         cases.append(pytest.param(path, limit, id=path.stem, marks=marks))
     # and the golden cases of this kind (a small 3-RPS-like one among them)
     cases += [pytest.param(p, None, id=p.parent.name) for p in ALONG_CASES]
@@ -207,6 +282,10 @@ def _small_field_cases():
 def test_generic_points_are_over_small_fields(spec, limit):
     options = {"timeout": float(limit), "max_time": float(limit)} if limit else {}
     report = analyze_json(spec, partial_ok=bool(limit), **options)
+    if report["singular_set"] and not any("generic points" in n for n in report["not_computed"]):
+        # every positive-dimensional part got its generic point (the test is not empty)
+        parts = {p["generic_point_of"] for p in report["singular_points"]}
+        assert parts - {None} == set(range(1, len(report["singular_set"]) + 1))
     for p in report["singular_points"]:
         if not p["generic_point_of"]:
             continue
@@ -216,6 +295,28 @@ def test_generic_points_are_over_small_fields(spec, limit):
         big = [int(n) for t in texts for n in re.findall(r"\d+", t) if int(n) > 10 ** 6]
         assert not big, (p["id"], texts)
         assert all(abs(Fraction(c)) <= 3 for _, c in p["section_planes"])
+
+
+@pytest.mark.singular
+def test_the_3rps_surface_is_analysed_on_a_small_coordinate_section():
+    # Issue 10: on the 3-RPS, dense random planes gave the modes' common surface a quartic
+    # field with 18-digit coefficients.  By hand (the spec's description): the surface is
+    # q0 = 0, q1 + q2 + q3 = 0, |q| = 1, with t2 - t3 = q2^2 - q3^2 - 2 q1 (q2 - q3) and
+    # t1 - t3 = q1^2 - 2 q1 q2 + 2 q2 q3 - q3^2 (legs 1 and 2).  On t2 = t3 = 0 the first
+    # is (q2 - q3)(q2 + q3 - 2 q1) = -3 (q2 - q3)(q2 + q3) = 0: q2 = -q3, q1 = 0,
+    # q3^2 = 1/2, t1 = -3/2 (over Q(sqrt 2)), or q2 = q3, q1 = -2 q3, q3^2 = 1/6, t1 = 9 q3^2
+    # = 3/2 (over Q(sqrt 6)); either pair is a generic point (the fibre has 4 points).
+    report = analyze_json(ROOT / "mechanisms" / "three-rps.yaml")
+    assert [part["dimension"] for part in report["singular_set"]] == [2]
+    points = [p for p in report["singular_points"] if p["generic_point_of"] == 1]
+    assert points and all(p["section_planes"] == [["t2", 0], ["t3", 0]] for p in points)
+    r2, r6 = 2 ** -0.5, 6 ** -0.5
+    by_field = {"a^2 - 2": {(0, 0, -r2, r2, -1.5, 0, 0), (0, 0, r2, -r2, -1.5, 0, 0)},
+                "a^2 - 6": {(0, -2 * r6, r6, r6, 1.5, 0, 0), (0, 2 * r6, -r6, -r6, 1.5, 0, 0)}}
+    (field,) = {p["field"]["minpoly"] for p in points}
+    got = {tuple(float(x) for x in p["numeric"]) for p in points}
+    assert {tuple(round(x, 9) for x in q) for q in got} == {
+        tuple(round(x, 9) for x in q) for q in by_field[field]}
 
 
 @pytest.mark.singular
