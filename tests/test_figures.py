@@ -270,6 +270,7 @@ def test_the_paper_mechanisms_have_drawings():
 
 
 @pytest.mark.singular
+@pytest.mark.slow  # 3-5 s each: out of the quick loop (pytest -m 'not slow'), run in CI
 def test_a_name_that_looks_like_tex_is_drawn_as_text(tmp_path):
     import subprocess
     import sys

@@ -234,6 +234,7 @@ def open_in_chromium(html_file: Path, screenshot: Path, profile: Path) -> dict:
                                               "-y --no-install-recommends chromium)")
 @pytest.mark.parametrize("name, edges", [("slider-crank-two-circles", 2),
                                          ("four-bar-equal-links", 3)])
+@pytest.mark.slow  # 3-5 s each: out of the quick loop (pytest -m 'not slow'), run in CI
 def test_the_report_in_a_real_browser(tmp_path, name, edges):
     page = tmp_path / f"{name}.html"
     out = io.StringIO()

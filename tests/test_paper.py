@@ -109,6 +109,7 @@ def test_four_bar_at_q0(four_bar):
 
 
 @pytest.mark.parametrize("spec", [SLIDER, FOUR_BAR], ids=["slider-crank", "four-bar"])
+@pytest.mark.slow  # 3-5 s each: out of the quick loop (pytest -m 'not slow'), run in CI
 def test_decomposition_routes_agree(spec):
     """Every route returns the same primes (canonical reduced bases) and points."""
     reports = [analyze_json(spec, decomposition=alg) for alg in ("minAssGTZ", "minAssChar", "auto")]

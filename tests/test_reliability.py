@@ -64,6 +64,7 @@ def _wait_for(condition, seconds=20.0):
 @pytest.mark.singular
 @pytest.mark.parametrize("sig, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143),
                                          (signal.SIGHUP, 129), (signal.SIGKILL, -9)])
+@pytest.mark.slow  # 3-5 s each: out of the quick loop (pytest -m 'not slow'), run in CI
 def test_a_stopped_mmode_leaves_no_singular(sig, status):
     proc = _start_mmode(SLOW, "--timeout", "120", "--format", "json")
     try:
@@ -85,6 +86,7 @@ def test_a_stopped_mmode_leaves_no_singular(sig, status):
 
 
 @pytest.mark.singular
+@pytest.mark.slow  # 3-5 s each: out of the quick loop (pytest -m 'not slow'), run in CI
 def test_the_whole_analysis_is_bounded_by_max_time(capsys):
     start = time.monotonic()
     status = run_analyze(SLOW, output_format="json", timeout=100, max_time=3)
@@ -100,6 +102,7 @@ def test_the_whole_analysis_is_bounded_by_max_time(capsys):
 
 
 @pytest.mark.singular
+@pytest.mark.slow  # 3-5 s each: out of the quick loop (pytest -m 'not slow'), run in CI
 def test_a_run_out_of_memory_is_reported_with_what_finished(capsys):
     status = run_analyze(HUNGRY, output_format="json", timeout=120, memory_limit="64M")
     captured = capsys.readouterr()
@@ -296,6 +299,7 @@ def test_a_variable_named_a_is_never_mistaken_for_the_field_generator(tmp_path):
 
 
 @pytest.mark.singular
+@pytest.mark.slow  # 3-5 s each: out of the quick loop (pytest -m 'not slow'), run in CI
 def test_ctrl_c_at_any_moment_exits_130_with_one_line():
     # from the moment mmode's own code runs (its first Singular starts: the interpreter's
     # start and runpy's imports before that are Python's): while the rest of mmode
