@@ -89,3 +89,8 @@ def test_a_recording_of_another_script_is_refused():
     assert replay.run(Singular("replay"), "quit;\n", step=step, timeout=10).values
     with pytest.raises(SingularFailed, match="recorded output is of another script"):
         replay.run(Singular("replay"), "// another script\nquit;\n", step=step, timeout=10)
+
+
+def test_every_recording_knows_its_scripts():
+    """recordings.py writes each step's script digest, so no recording replays unchecked."""
+    assert all((case / "recorded" / "scripts.json").is_file() for case in RECORDED)
