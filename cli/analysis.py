@@ -7,6 +7,7 @@ it received:
     decompose            -> Decomposition      (decompose.py)
     count_operation_modes -> OperationImages   (rotations.py, with rotations:)
     find_points          -> Points             (points.py)
+    few_generators       -> Generators         (local.py, once for every point script)
     analyse_points       -> LocalResults       (local.py)
     confirm_multiplicities -> Confirmations    (confirm.py, pairs over number fields)
     certify_real_motions, certify_real_points -> RealFacts   (real.py)
@@ -33,7 +34,7 @@ from .context import Context, Options, Stopped
 from .decompose import decompose
 from .errors import ResourceLimit, SingularFailed
 from .facts import Outputs, Samples, frozen_map
-from .local import analyse_points
+from .local import analyse_points, few_generators
 from .points import find_points
 from .results import Report
 from .spec import Mechanism
@@ -85,12 +86,15 @@ STAGES = (
     Stage("find_points", "singular points", "points",
           lambda ctx, o: find_points(ctx, o.decomposition),
           missed="the singular points and the local analysis there"),
+    Stage("few_generators", "few generators of the radical and the modes, for the local "
+          "steps", "generators", lambda ctx, o: few_generators(ctx, o.decomposition, o.points),
+          wanted=lambda ctx, o: bool(o.points and o.points.orbits), quiet_when_idle=True),
     Stage("analyse_points", "tangent cones and intersection multiplicities", "local",
-          lambda ctx, o: analyse_points(ctx, o.decomposition, o.points)),
+          lambda ctx, o: analyse_points(ctx, o.decomposition, o.points, o.generators)),
     Stage("confirm_multiplicities", "intersection multiplicities over number fields, "
           "modulo primes and exactly", "confirmations",
           lambda ctx, o: confirm.confirm_multiplicities(ctx, o.decomposition, o.points,
-                                                        o.local),
+                                                        o.local, o.generators),
           wanted=lambda ctx, o: confirm.needed(o.local), quiet_when_idle=True),
     Stage("certify_real_motions", "real motions", "real",
           lambda ctx, o: real.certify_real_motions(ctx, o.decomposition, o.local)),

@@ -31,9 +31,10 @@ def needed(local: LocalResults | None) -> bool:
 
 
 def confirm_multiplicities(ctx: Context, dec: Decomposition, points: Points,
-                           local: LocalResults) -> Confirmations:
-    """The deferred pairs' values at each orbit: {orbit index: {(i, j): value}}."""
-    forms = local_stage.formulations(ctx, dec)
+                           local: LocalResults, gens=None) -> Confirmations:
+    """The deferred pairs' values at each orbit: {orbit index: {(i, j): value}}, in the
+    formulations the local stage ran (``gens``: the few generators made once)."""
+    forms = local_stage.local_formulations(ctx, dec, gens)
     skipped = set(local.least.values())
     kept = [k for k in range(len(points.orbits)) if k not in skipped]
     out: dict[int, dict] = {}

@@ -119,6 +119,15 @@ class Points:
 
 
 @dataclass(frozen=True)
+class Generators:
+    """few_generators: few generators of the radical and of each mode (substituted, as
+    Singular reads them in the internal names), made once for every point script."""
+
+    radical: tuple[str, ...]
+    modes: tuple[tuple[str, ...], ...]
+
+
+@dataclass(frozen=True)
 class PointLocal:
     """The local analysis at one orbit (the same at each of its conjugate points)."""
 
@@ -186,6 +195,7 @@ class Outputs:
     decomposition: Decomposition | None = None
     images: OperationImages | None = None
     points: Points | None = None
+    generators: Generators | None = None
     local: LocalResults | None = None
     confirmations: Confirmations | None = None
     real: RealFacts | None = None

@@ -101,15 +101,35 @@ def formulations(ctx, dec: Decomposition) -> list[dict]:
     return forms
 
 
+LEAD_FACTOR = 2.0  # the leader's slice: this many times its median time at earlier orbits
+
+
+def race_order(count: int, wins: list[tuple[int, float]]) -> tuple[list[int], float | None]:
+    """The order the ``count`` formulations join the next orbit's race in, and the slice
+    each waits (None: SLICE_SECONDS), from the earlier races' winners [(place,
+    seconds)]: the formulation that won most of them first (ties: the listed order),
+    the others each after LEAD_FACTOR times its median time there, at least a slice.
+    Orbits of one analysis are alike: on the unit-quaternion Tsai Lazard's method won
+    every point, in 5-16 s each, while the two formulations joining half a second
+    ahead of it stalled beside it on the same core, taking two thirds of it."""
+    if not wins:
+        return list(range(count)), None
+    tally = {p: sum(1 for q, _ in wins if q == p) for p in range(count)}
+    leader = min(range(count), key=lambda p: (-tally[p], p))
+    times = sorted(s for p, s in wins if p == leader)
+    order = [leader] + [p for p in range(count) if p != leader]
+    return order, max(SLICE_SECONDS, LEAD_FACTOR * times[len(times) // 2])
+
+
 def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading.Event,
-         together: int = 1):
+         together: int = 1, slice_seconds: float | None = None):
     """Run [(step, script thunk)] for the same points: the first ``together`` at once
-    (the cores there are to spare), each next one after another slice while none has
-    finished, all within the first's time limit.  Returns (index, outcome): the first
-    RunResult; else, once every run started has ended, the run stopped by a limit that
-    printed the most (a time limit ends the race: they share it; out of memory is one
-    process's, so the next formulation starts), or if all runs
-    failed, the first one's error.  A failing run lets the next one start at once.
+    (the cores there are to spare), each next one after another slice (``slice_seconds``,
+    default SLICE_SECONDS) while none has finished, all within the first's time limit.
+    Returns (index, outcome): the first RunResult; else, once every run started has
+    ended, the run stopped by a limit that printed the most (a time limit ends the race:
+    they share it; out of memory is one process's, so the next formulation starts), or
+    if all runs failed, the first one's error.  A failing run lets the next one start at once.
     ``stop`` (set by the caller when it is done or gone) kills every run still going."""
     inner = threading.Event()
     threading.Thread(target=lambda: (stop.wait(), inner.set()), daemon=True).start()
@@ -149,7 +169,8 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
                                                      or inner.is_set())):
                     break
                 left = timeout - (time.monotonic() - start)
-                due = (len(threads) - max(1, together) + 1) * SLICE_SECONDS - (timeout - left)
+                slice_ = SLICE_SECONDS if slice_seconds is None else slice_seconds
+                due = (len(threads) - max(1, together) + 1) * slice_ - (timeout - left)
                 if len(threads) < len(runs) and left < 0.5:
                     runs = runs[:len(threads)]  # no time left to start another
                 elif len(threads) < len(runs) and (ended or due <= 0):

@@ -14,8 +14,18 @@ def route_note(form: dict | None) -> str:
     """Which formulation of the local steps gave the result (see formulations())."""
     if not form:
         return ""
-    late = (f" (raced against {form['place']} formulation{'s' if form['place'] > 1 else ''} "
-            f"before it in the list, it finished first)" if form["place"] else "")
+    place = form["place"]
+    before = form.get("tried_before", place)  # in the race's order (race_order)
+    plural = "s" if before > 1 else ""
+    if before and before == place:
+        late = (f" (raced against {before} formulation{plural} before it in the list, it "
+                "finished first)")
+    elif before:
+        late = f" (raced against {before} formulation{plural} tried before it, it finished first)"
+    elif place:
+        late = " (tried first, as it finished first at the points before)"
+    else:
+        late = ""
     return f"; local steps from {form['route']}{late}"
 
 

@@ -23,14 +23,15 @@ import threading
 from dataclasses import dataclass, field
 
 from .context import Context, Stopped, as_values
-from .errors import MmodeError, ResourceLimit, SingularFailed
-from .facts import Decomposition, LocalResults, Orbit, PointLocal, Points, frozen_map
-from .formulations import formulations, race
+from .errors import MmodeError, ResourceLimit, SingularFailed, SingularTimeout
+from .facts import (Decomposition, Generators, LocalResults, Orbit, PointLocal, Points,
+                    frozen_map)
+from .formulations import formulations, race, race_order
 from .intersections import read_pair, route_note
 from .points import poly_in_a
 from .polynomials import to_singular
 from .results import Component, TangentCone
-from .singular import cpu_count
+from .singular import RunResult, cpu_count
 
 BATCH_POINTS = 4  # beyond this many orbits per core, each orbit runs on its own
 
@@ -44,7 +45,51 @@ class _Found:
     not_computed: list = field(default_factory=list)
 
 
-def analyse_points(ctx: Context, dec: Decomposition, points: Points) -> LocalResults:
+GENERATORS_SECONDS = 30.0  # the bound of the few generators' own run
+
+
+def few_generators(ctx: Context, dec: Decomposition, points: Points) -> Generators | None:
+    """The few generators of the radical and the modes that the formulations starting
+    from them use (mmodeFewGenerators), made once in a run of their own for every point
+    script, instead of again in each of them (the unit-quaternion Tsai's big mode: 3 s
+    a script).  None past GENERATORS_SECONDS: each script then makes its own, as before
+    (the formulations that need none can still win)."""
+    simple = [f for f in formulations(ctx, dec) if f["simple"]]
+    if not points.orbits or not simple:
+        return None
+    step = ctx.log.next_step("local-generators")
+    script = ctx.script("local.sing.j2", step, radical=ctx.text(dec.radical_ideal),
+                        modes=[ctx.text(m.ideal) for m in dec.modes],
+                        mode_dims=[m.dimension for m in dec.modes], pairs=[], points=[],
+                        equations=ctx.text(ctx.mechanism.equations),
+                        input_radical=bool(dec.radical), form=simple[0], emit_gens=True)
+    try:
+        v = ctx.log.record(ctx.options.runner.run(
+            ctx.options.singular, script, step=step,
+            timeout=min(ctx.options.timeout, GENERATORS_SECONDS), keep_dir=ctx.options.keep_dir))
+    except SingularTimeout as e:
+        if e.whole_run:
+            raise
+        ctx.log.stopped(e)
+        return None
+    return Generators(tuple(ctx.text(ctx.parse(v["gens.radical"], step=step))),
+                      tuple(tuple(ctx.text(ctx.parse(v[f"gens.mode.{k}"], step=step)))
+                            for k in range(1, len(dec.modes) + 1)))
+
+
+def local_formulations(ctx: Context, dec: Decomposition, gens: Generators | None) -> list[dict]:
+    """The formulations, those starting from few generators given the ones made once."""
+    forms = formulations(ctx, dec)
+    if gens is not None:
+        for f in forms:
+            if f["simple"]:  # the same substitution for all of them (formulations())
+                f["gens"] = {"radical": list(gens.radical),
+                             "modes": [list(m) for m in gens.modes]}
+    return forms
+
+
+def analyse_points(ctx: Context, dec: Decomposition, points: Points,
+                   gens: Generators | None = None) -> LocalResults:
     """At each orbit (once for all its conjugates): modes through it, multiplicities,
     tangent cone and its components, intersection multiplicities of pairs of modes.
     A part's second section runs only where its first section's values are not
@@ -54,7 +99,7 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points) -> LocalRes
         return LocalResults()
     pairs = mode_pairs(dec)
     contexts = [point_context(ctx, orbit, ctx.options.multiplicity) for orbit in orbits]
-    forms = formulations(ctx, dec)
+    forms = local_formulations(ctx, dec, gens)
     found = _Found()
     first = [k for k, o in enumerate(orbits) if not o.check]
     least: dict[int, int] = {}
@@ -176,17 +221,23 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
     # At most one batch per core at a time (there can be more batches than cores).
     cores = threading.BoundedSemaphore(cpu_count())
     options = ctx.options
+    wins: list[tuple[int, float]] = []  # each race's winner so far: (place, seconds)
 
     def run(k, runs):
         try:
             with cores:
                 if cancel.is_set():  # the caller is gone: it reads no outcome
                     return
-                outcomes[k] = race(options.runner.run, options.singular, runs,
-                                   timeout=options.timeout, keep_dir=options.keep_dir,
-                                   stop=cancel, together=together)
+                order, slice_seconds = race_order(len(runs), list(wins))
+                place, outcome = race(options.runner.run, options.singular,
+                                      [runs[p] for p in order], timeout=options.timeout,
+                                      keep_dir=options.keep_dir, stop=cancel,
+                                      together=together, slice_seconds=slice_seconds)
+                if isinstance(outcome, RunResult):
+                    wins.append((order[place], outcome.seconds))
+                outcomes[k] = (order[place], outcome, place)
         except BaseException as e:  # noqa: BLE001 - handed to the caller below
-            outcomes[k] = (0, e)
+            outcomes[k] = (0, e, 0)
 
     # Plain threads (concurrent.futures would cost ~10 ms of imports on every run).
     threads = [threading.Thread(target=run, args=(k, runs), daemon=True)
@@ -198,8 +249,9 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
             started.append(t)
         for k, (batch, _) in enumerate(jobs):
             threads[k].join()
-            place, outcome = outcomes[k]
-            form = dict(forms[place], place=place) if forms[place] else None
+            place, outcome, tried_before = outcomes[k]
+            form = (dict(forms[place], place=place, tried_before=tried_before)
+                    if forms[place] else None)
             if isinstance(outcome, ResourceLimit):  # keep the points that finished
                 yield batch, ctx.log.stopped(outcome), outcome, form
             elif isinstance(outcome, MmodeError):

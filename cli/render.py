@@ -35,7 +35,11 @@ point and a loop in Singular over the pairs; results of the k-th point printed a
     substituted: list[int] (places of the variables given as functions of the others),
     images: list[str] (each variable's image under that substitution), simple: bool
     (few generators, else the Groebner bases), lazard: bool (local standard bases by
-    Lazard's method, else Mora's), label, route, place} (see ``local.formulations``),
+    Lazard's method, else Mora's), label, route, place, and where they were made once
+    for the analysis (the stage ``local.few_generators``) gens: {radical: list[str],
+    modes: list[list[str]]} (the few generators, substituted, in names)} (see
+    ``formulations.formulations``), emit_gens: bool (optional: print RADS and RMS<k> as
+    ``gens.radical``, ``gens.mode.<k>``; the run that makes gens, with no points),
     points: list of, for each point (passed to mmodeAtPoint as arguments):
     {minpoly: str | None (in the parameter ``a``), coordinates: list[str],
     force_delta_adic: bool, defer_delta_adic: bool (leave it to a later run),

@@ -47,11 +47,9 @@ equations:
   - x0*x1*y1 + x0*x1*y2 + x0*x1 + x0*x2*y1 + x0*x2*y2 + x0*x2 + 2*x0*x3*y3 - 2*x0*x3 + x1^2*y3 - 3*x1^2 - x1*x3*y1 - x1*x3*y2 - 3*x1*x3 - x2^2*y3 + 3*x2^2 + x2*x3*y1 + x2*x3*y2 + 3*x2*x3
   - x0^2 + x1^2 + x2^2 + x3^2 - 1
 expected:
-  # The decomposition, meetings and singular loci finish (about 11 s); the local analysis
-  # at the big mode's points does not finish here yet (issue 10 left open), so the run is
-  # bounded and only the modes are checked. Real motions (all six, by hand above) are not
-  # reached within the limit.
-  time_limit: 60
+  # The whole analysis finishes (the local steps too: Lazard's method at its points,
+  # the few generators of its big mode made once); the facts are those derived above.
   modes: 6
   operation_modes: 5
   mode_dimensions: [3, 3, 3, 3, 3, 3]
+  real_motions: 6

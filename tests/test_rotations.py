@@ -9,7 +9,6 @@ import io
 from fractions import Fraction
 import json
 
-import time
 
 import pytest
 import yaml
@@ -254,12 +253,9 @@ def _tsai_unit_quaternion(tmp_path):
 def test_tsai_unit_quaternion_has_six_primes_and_five_operation_modes(tmp_path):
     spec = _tsai_unit_quaternion(tmp_path)
     mechanism = load_spec(spec)
-    # The singular locus of the big mode may hit the limit (another helper's work): the
-    # modes are kept and counted all the same.
-    singular = find_singular()
-    singular.deadline = time.monotonic() + 90  # --max-time: the local steps do not finish
-    report = analysis.analyze(mechanism, analysis.Options(singular, timeout=60))
-    assert report.status in ("ok", "timeout")
+    # The whole analysis finishes (its local steps too, within a minute here).
+    report = analysis.analyze(mechanism, analysis.Options(find_singular(), timeout=60))
+    assert report.status == "ok" and not report.not_computed
     report = report.to_json()
     assert len(report["modes"]) == 6
     orbits = report["operation_modes"]
