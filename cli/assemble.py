@@ -96,9 +96,14 @@ def _parts(ctx: Context, outs: Outputs) -> list[SingularSetPart]:
     if dec is None:
         return []
     parts = list(dec.parts)
+    images = dict(outs.images.parts) if outs.images else {}
     if outs.points is None:  # no stage split them into points: they are shown as parts
         parts += dec.zero_dimensional
-    images = outs.images.parts if outs.images else {}
+        orbits = outs.images.orbits if outs.images else {}
+        for j in orbits:  # their images, as parts (numbered after the others)
+            images[len(dec.parts) + j] = tuple({"negated": x["negated"],
+                                                "part": len(dec.parts) + x["orbit"]}
+                                               for x in orbits[j])
     return [SingularSetPart(ctx.show(part.ideal), part.dimension, list(part.sources),
                             list(part.ideal), images=list(images.get(i, ())))
             for i, part in enumerate(parts, start=1)]

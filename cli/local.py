@@ -67,14 +67,19 @@ def few_generators(ctx: Context, dec: Decomposition, points: Points) -> Generato
         v = ctx.log.record(ctx.options.runner.run(
             ctx.options.singular, script, step=step,
             timeout=min(ctx.options.timeout, GENERATORS_SECONDS), keep_dir=ctx.options.keep_dir))
+        return Generators(tuple(ctx.text(ctx.parse(v["gens.radical"], step=step))),
+                          tuple(tuple(ctx.text(ctx.parse(v[f"gens.mode.{k}"], step=step)))
+                                for k in range(1, len(dec.modes) + 1)))
     except SingularTimeout as e:
         if e.whole_run:
             raise
         ctx.log.stopped(e)
         return None
-    return Generators(tuple(ctx.text(ctx.parse(v["gens.radical"], step=step))),
-                      tuple(tuple(ctx.text(ctx.parse(v[f"gens.mode.{k}"], step=step)))
-                            for k in range(1, len(dec.modes) + 1)))
+    except ResourceLimit as e:  # a speed-up only: each point script makes its own
+        ctx.log.stopped(e)
+        return None
+    except MmodeError:  # a failed run or unreadable output: the same
+        return None
 
 
 def local_formulations(ctx: Context, dec: Decomposition, gens: Generators | None) -> list[dict]:

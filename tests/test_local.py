@@ -152,3 +152,26 @@ def test_the_slot_contacts_by_the_delta_adic_routes(spec, value, multiplicity):
     assert all("delta-adic" in i["method"] for i in ims)
     if multiplicity == "modular":
         assert all(i["confirmed"] for i in ims)
+
+
+@pytest.mark.singular
+def test_a_failed_few_generators_run_only_costs_time():
+    """The few generators made once are a speed-up: where their run fails, every point
+    script makes its own and the analysis is the same (the golden case's facts)."""
+    from mmode.errors import SingularFailed
+    from mmode.singular import LIVE, Runner
+
+    def failing(singular, script, *, step, **kw):
+        if step.endswith("-local-generators"):
+            raise SingularFailed(step, "garbage in its output")
+        return LIVE.run(singular, script, step=step, **kw)
+
+    spec = ROOT / "tests" / "golden" / "cusp-and-tangent-circle" / "spec.yaml"
+    report = analysis.analyze(load_spec(spec), analysis.Options(
+        find_singular(), timeout=60, runner=Runner(failing, LIVE.first)))
+    assert report.status == "ok" and not report.not_computed
+    ims = [im.value for p in report.singular_points for im in p.intersection_multiplicities]
+    assert ims and all(v is not None for v in ims)
+    expected = analyze_json(spec)
+    assert sorted(ims) == sorted(im["value"] for p in expected["singular_points"]
+                                 for im in p["intersection_multiplicities"])

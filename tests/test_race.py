@@ -104,3 +104,12 @@ def test_a_run_out_of_memory_lets_the_next_formulation_start():
 def test_when_every_run_runs_out_of_memory_the_one_that_printed_most_is_kept():
     (k, result), _ = _race({"a": (0.01, "oom"), "b": (0.01, "oom")})
     assert isinstance(result, SingularOutOfMemory)
+
+
+def test_the_formulation_that_won_most_leads_and_the_others_join_within_a_bound():
+    from mmode.formulations import LEAD_CAP, SLICE_SECONDS, race_order
+    assert race_order(3, []) == ([0, 1, 2], None)  # nothing learnt: the listed order
+    # formulation 2 won twice (1 s and 3 s), 0 once: 2 leads, the others after 2 x 3 s
+    assert race_order(3, [(2, 1.0), (0, 0.1), (2, 3.0)]) == ([2, 0, 1], 6.0)
+    assert race_order(2, [(1, 0.01)]) == ([1, 0], SLICE_SECONDS)  # at least a slice
+    assert race_order(2, [(0, 600.0)]) == ([0, 1], LEAD_CAP)  # a stall is overtaken

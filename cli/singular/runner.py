@@ -65,7 +65,7 @@ class Replay:
         recorded = self.folder / f"{step}.out"
         if not recorded.is_file():
             raise SingularFailed(step, f"no recorded output {recorded}")
-        if step in self.digests and self.digests[step] != script_digest(script):
+        if self.digests and self.digests.get(step) != script_digest(script):
             raise SingularFailed(step, "the recorded output is of another script (a "
                                  "template or stage changed since): refresh it with "
                                  "python tests/recordings.py")
