@@ -40,7 +40,7 @@ def build_report(ctx: Context, outs: Outputs, status: str = "ok",
     local = outs.local
     not_computed += local.not_computed if local else ()
     not_computed += outs.real.not_computed if outs.real else ()
-    for name in ("local", "confirmations", "real", "samples"):  # stages that stopped
+    for name in ("generators", "local", "confirmations", "real", "samples"):  # stages that stopped
         not_computed += outs.stopped.get(name, ())
     real = outs.real
     return Report(

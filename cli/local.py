@@ -71,8 +71,11 @@ def few_generators(ctx: Context, dec: Decomposition, points: Points) -> Generato
                           tuple(tuple(ctx.text(ctx.parse(v[f"gens.mode.{k}"], step=step)))
                                 for k in range(1, len(dec.modes) + 1)))
     except SingularTimeout as e:
-        if e.whole_run:
-            raise
+        if e.whole_run:  # no time left for the points either: each of them listed
+            found = _Found(not_computed=["the few generators of the radical and the modes, "
+                                         "for the local steps"])
+            _not_computed_at(points.orbits, range(len(points.orbits)), found)
+            raise Stopped(e, None, tuple(found.not_computed)) from e
         ctx.log.stopped(e)
         return None
     except ResourceLimit as e:  # a speed-up only: each point script makes its own

@@ -175,3 +175,29 @@ def test_a_failed_few_generators_run_only_costs_time():
     expected = analyze_json(spec)
     assert sorted(ims) == sorted(im["value"] for p in expected["singular_points"]
                                  for im in p["intersection_multiplicities"])
+
+
+@pytest.mark.singular
+def test_the_whole_run_limit_in_the_few_generators_lists_every_point():
+    """Where --max-time ends the run in the few generators' step, no point got its local
+    analysis: each of them is listed under "not computed", not only the generators."""
+    from mmode.errors import SingularTimeout
+    from mmode.singular import LIVE, Runner
+
+    def out_of_time(singular, script, *, step, **kw):
+        if step.endswith("-local-generators"):
+            raise SingularTimeout(step, 0.0, {}, whole_run=True)
+        return LIVE.run(singular, script, step=step, **kw)
+
+    spec = ROOT / "tests" / "golden" / "cusp-and-tangent-circle" / "spec.yaml"
+    report = analysis.analyze(load_spec(spec), analysis.Options(
+        find_singular(), timeout=60, runner=Runner(out_of_time, LIVE.first)))
+    assert report.status == "timeout"
+    listed = [line for line in report.not_computed if line.startswith("the local analysis")]
+    ids = [p.id for p in report.singular_points]
+    assert ids and len(listed) == len({line for line in listed})
+    assert all(any(i in line for line in listed) for i in ids)
+    assert "the few generators of the radical and the modes, for the local steps" in \
+        report.not_computed
+    assert not any(im.value is not None for p in report.singular_points
+                   for im in p.intersection_multiplicities)
