@@ -152,7 +152,8 @@ def test_tsai_3upu_has_the_translational_mode():
     """Walter & Husty: besides the translational mode, four other operation modes.
     The translational mode is the identity rotation with the translation free:
     x1 = x2 = x3 = 0 (and x0 = 1 in the chart x0 + x1 = 1)."""
-    report = analyze_json(ROOT / "mechanisms" / "tsai-3upu.yaml", partial_ok=True, timeout=60)
+    # the golden case's analysis (the same call: run once per test session)
+    report = analyze_json(ROOT / "mechanisms" / "tsai-3upu.yaml")
     assert len(report["modes"]) == 5
     gens = [sorted(m["generators"]) for m in report["modes"]]
     assert sorted(["x0 - 1", "x1", "x2", "x3"]) in gens

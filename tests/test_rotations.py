@@ -251,12 +251,19 @@ def _tsai_unit_quaternion(tmp_path):
 @pytest.mark.slow
 @pytest.mark.singular
 def test_tsai_unit_quaternion_has_six_primes_and_five_operation_modes(tmp_path):
-    spec = _tsai_unit_quaternion(tmp_path)
-    mechanism = load_spec(spec)
+    # The chart form's equations with the chart dropped and the rotation declared: the
+    # unit constraint added by mmode, they are the library's unit-quaternion spec's
+    # equations, so its analysis (the golden case's, run once per test session) is this
+    # mechanism's; asserting that costs no Singular run.
+    built = load_spec(_tsai_unit_quaternion(tmp_path))
+    library = load_spec(ROOT / "mechanisms" / "tsai-3upu-unit-quaternion.yaml")
+    assert list(built.rotations_added) == [True] and list(library.rotations_added) == [False]
+    assert (built.variables, built.rotations) == (library.variables, library.rotations)
+    assert sorted(sorted(e.terms.items()) for e in built.equations) == \
+        sorted(sorted(e.terms.items()) for e in library.equations)
     # The whole analysis finishes (its local steps too, within a minute here).
-    report = analysis.analyze(mechanism, analysis.Options(find_singular(), timeout=60))
-    assert report.status == "ok" and not report.not_computed
-    report = report.to_json()
+    report = analyze_json(ROOT / "mechanisms" / "tsai-3upu-unit-quaternion.yaml")
+    assert report["status"] == "ok" and not report["not_computed"]
     assert len(report["modes"]) == 6
     orbits = report["operation_modes"]
     assert len(orbits) == 5
