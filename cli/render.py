@@ -2,12 +2,14 @@
 
 Templates are code: they receive only text that mmode generated itself
 (polynomials re-emitted by :func:`mmode.polynomials.to_singular`, generated
-names, integers).  The context each script template expects:
+names, integers).  The context each script template expects (declared as TypedDicts in
+template_contexts.py and checked by render_script):
 
 ``decompose.sing.j2`` (includes ``_split.sing.j2`` for ``minAssSplit``)
     names: list[str] (ring variables), equations: list[str], algorithm: str,
     sub_algorithm: str (for singular loci, intersections, split pieces),
-    split: {variables: list[str], rows: list[int]} | None
+    split: {variables: list[str], rows: list[int]} | None, slocus: str (optional: the
+    singular-locus route, "auto" where not given; the tests force each route)
 ``points.sing.j2``
     names, primes: list[list[str]] (zero-dimensional primes),
     sections: list[{prime, dimension: int, values: list[list[int]] (the small values tried
@@ -71,6 +73,7 @@ import jinja2
 
 from . import __version__
 from .singular.dialect import PRELUDE
+from .template_contexts import check_context
 
 def _ideal(polys) -> str:
     text = ", ".join(polys)
@@ -120,4 +123,5 @@ def script_environment() -> jinja2.Environment:
 def render_script(template: str, **context) -> str:
     """A script from its template; ``rerun`` defaults to the plain command."""
     context.setdefault("rerun", f"Singular --no-shell --no-rc {context.get('step', 'script')}.sing")
+    check_context(template, context)  # the declared context (template_contexts.py)
     return script_environment().get_template(template).render(**context)

@@ -6,6 +6,8 @@ import shlex
 
 import pytest
 
+from conftest import ROOT
+
 from mmode.cli import at_the_boundary
 from mmode.errors import SingularFailed
 from mmode.render import render_script
@@ -95,3 +97,43 @@ def test_a_signal_wrapped_by_python_while_a_class_is_made_still_ends_as_that_sig
         assert (code, err) == (130, "mmode: interrupted\n")
     else:
         assert (code, err) == (143, "mmode: terminated by SIGTERM\n")
+
+
+def _points_context(**change):
+    context = dict(step="s", mmode_version="0", rerun="Singular s.sing", names=["v1"],
+                   primes=[], sections=[], mode_sections=[], candidates=["v1"])
+    context.update(change)
+    return context
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"sectoins": []}, "points.sing.j2: unknown key 'sectoins'"),
+    ({"candidates": None}, "points.sing.j2: 'candidates' is NoneType, not list[str]"),
+    ({"candidates": ["v1", 2]}, "points.sing.j2: 'candidates' is list, not list[str]"),
+    ({"small_forms": "v1"}, "points.sing.j2: 'small_forms' is str, not list[str] or None"),
+], ids=["misspelt", "none", "not-text", "not-a-list"])
+def test_a_template_context_not_as_declared_fails_before_singular(change, message):
+    """The contexts are declared (template_contexts.py) and checked when rendering."""
+    from mmode.template_contexts import check_context
+    with pytest.raises(TypeError) as e:
+        check_context("points.sing.j2", _points_context(**change))
+    assert str(e.value) == message
+
+
+def test_a_missing_key_and_the_optional_ones():
+    from mmode.template_contexts import check_context
+    context = _points_context()
+    check_context("points.sing.j2", context)  # the optional keys may be left out
+    check_context("points.sing.j2", dict(context, small_forms=None, modes=[["v1"]]))
+    del context["primes"]
+    with pytest.raises(TypeError, match=r"^points.sing.j2: missing key 'primes'$"):
+        render_script("points.sing.j2", **context)
+    with pytest.raises(TypeError, match="no declared context"):
+        check_context("nonesuch.sing.j2", {})
+
+
+def test_every_script_template_has_a_declared_context():
+    from mmode.template_contexts import CONTEXTS
+    folder = ROOT / "templates"
+    scripts = {p.name for p in folder.glob("*.sing.j2") if not p.name.startswith("_")}
+    assert scripts == set(CONTEXTS)
