@@ -107,10 +107,13 @@ def _section_orbits(ctx: Context, v, k: int, part) -> list:
 def candidates(n: int, small: bool = False) -> list[Poly]:
     """Linear forms to try as primitive elements: the variables, then mixtures; or
     (small) the variables, then v_i +- v_j, then v_i +- 2 v_j and 2 v_i +- v_j (i < j),
-    among which points.sing.j2 takes the one of the smallest field."""
+    among which points.sing.j2 takes the one of the smallest field (and its best shift).
+    The pairs go by j - i, then i: (1, 2), (2, 3), ..., (n-1, n), (1, 3), ..., so the
+    first forms within points.sing.j2's cap (24 tried) pair every variable with its
+    neighbour (by i then j, 7 variables reached only the pairs of v1 and v2)."""
     forms = [Poly.var(n, i) for i in range(n)]
     if small:
-        pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+        pairs = [(i, i + gap) for gap in range(1, n) for i in range(n - gap)]
         for weights in ([(1, 1), (1, -1)], [(1, 2), (1, -2), (2, 1), (2, -1)]):
             forms += [Poly.var(n, i).scale(p) + Poly.var(n, j).scale(q)
                       for i, j in pairs for p, q in weights]

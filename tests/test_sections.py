@@ -215,9 +215,10 @@ def _field(shape_text, generators):
 def test_the_primitive_element_of_the_smallest_field_is_taken():
     # Isolated points (by hand): v1 = 1000 +- sqrt 2, v2 = 2 v1 - 1000 = 1000 +- 2 sqrt 2.
     # The first variable, v1, separates them, with minimal polynomial a^2 - 2000 a +
-    # 999998 (v1 - 1000 = +-sqrt 2); v1 - v2 = -+sqrt 2 has a^2 - 2, the least of the
-    # forms (v1 + v2 = 2000 +- 3 sqrt 2 is bigger; 2 v1 - v2 = 1000 separates nothing).
-    # A rational point keeps the first variable.
+    # 999998 (v1 - 1000 = +-sqrt 2), the first rule's; v1 - 1000 (its shift to mean 0)
+    # and v1 - v2 = -+sqrt 2 have a^2 - 2, the least of the forms (v1 + v2 = 2000 +- 3
+    # sqrt 2 is bigger; 2 v1 - v2 = 1000 separates nothing).  A rational point keeps the
+    # first variable.
     prime = ["v1^2-2000*v1+999998", "v2-2*v1+1000", "v3"]
     point = ["v1-1", "v2+2", "v3"]
     old = _run_points(None, 0, primes=[prime, point])
@@ -226,6 +227,57 @@ def test_the_primitive_element_of_the_smallest_field_is_taken():
     assert _field(new["prime.1.shape"], prime)[0] == [-2, 0, 1]
     assert new["prime.2.shape"] == old["prime.2.shape"]
     assert _field(new["prime.2.shape"], point)[0] == [-1, 1]  # T = v1 = 1
+
+
+@pytest.mark.singular
+def test_a_constant_far_from_zero_is_shifted_away():
+    # Issue 10's review: v1 = 1000 +- sqrt 2, v2 = -1000.  Every form but the multiples
+    # of v1 involves the constant v2 or v3 (skipped: a shift of a multiple of v1), and v1
+    # has m = a^2 - 2000 a + 999998 (sum 2000, product 10^6 - 2); its mean is 1000, and
+    # v1 - 1000 = +-sqrt 2 has a^2 - 2: v1 = a + 1000.
+    # v1 = (2001 +- sqrt 5)/2 (m = T^2 - 2001 T + 1000999: 2001^2 - 4 * 1000999 = 5) has
+    # mean 2001/2, between the shifts -1001 and -1000: v1 - 1001 = (-1 +- sqrt 5)/2 has
+    # T^2 + T - 1 (sum -1, product (1 - 5)/4), v1 - 1000 = (1 +- sqrt 5)/2 T^2 - T - 1;
+    # the same size, the earlier (the lower shift) is kept: v1 = a + 1001.
+    sqrt2 = ["v1^2-2000*v1+999998", "v2+1000", "v3"]
+    golden = ["v1^2-2001*v1+1000999", "v2+1000", "v3"]
+    values = _run_points(None, 0, primes=[sqrt2, golden], small=True)
+    T = sp.Symbol("T")
+    monic, coords, _ = _field(values["prime.1.shape"], sqrt2)
+    assert monic == [-2, 0, 1]
+    assert coords == {"v1": T + 1000, "v2": -1000, "v3": 0}
+    monic, coords, _ = _field(values["prime.2.shape"], golden)
+    assert monic == [-1, 1, 1]
+    assert coords == {"v1": T + 1001, "v2": -1000, "v3": 0}
+
+
+@pytest.mark.singular
+def test_a_section_far_from_zero_gets_the_shifted_field():
+    # The curve v1 = 1000 +- sqrt(2 + v3^2), v2 = -1000 - v3 (irreducible: 2 + v3^2 is
+    # no square in Q(v3)); its independent variable is v3 (leading terms v1^2, v2).  The
+    # section v3 = 0 gives v1 = 1000 +- sqrt 2, v2 = -1000 (a^2 - 2 after the shift by
+    # the mean 1000), the second, v3 = 1 (no section has rational points: 2 + c^2 is no
+    # square for c = 0, +-1, +-2, +-3), v1 = 1000 +- sqrt 3, v2 = -1001: a^2 - 3.
+    prime = ["v1^2-2000*v1+999998-v3^2", "v2+1000+v3"]
+    values = _run_points(prime, 1, small=True)
+    assert (values["section.1.1.values"], values["section.1.2.values"]) == ("0", "1")
+    T = sp.Symbol("T")
+    monic, coords, _ = _field(values["section.1.1.shape"], prime + ["v3"])
+    assert (monic, coords) == ([-2, 0, 1], {"v1": T + 1000, "v2": -1000, "v3": 0})
+    monic, coords, _ = _field(values["section.1.2.shape"], prime + ["v3-1"])
+    assert (monic, coords) == ([-3, 0, 1], {"v1": T + 1000, "v2": -1001, "v3": 1})
+
+
+def test_the_small_forms_pair_every_variable_within_the_cap():
+    # points.sing.j2 tries 24 distinct forms: with 7 variables, 7 alone and 17 of the
+    # pairs.  By hand, the pairs by j - i: (1,2), (2,3), ..., (6,7) with + and -, 12
+    # forms reaching every variable, then (1,3)+-, (2,4)+-, (3,5)+- and (4,6)+.
+    names = [f"v{i}" for i in range(1, 8)]
+    forms = [to_singular(p, names) for p in _candidates(7, small=True)][:24]
+    assert forms[:7] == [f"(1)*v{i}" for i in range(1, 8)]
+    pairs = [(1, 2), (2, 3), (3, 4), (4, 5), (5, 6), (6, 7), (1, 3), (2, 4), (3, 5), (4, 6)]
+    expected = [f"(1)*v{i}+({s})*v{j}" for i, j in pairs for s in (1, -1)][:17]
+    assert forms[7:] == expected
 
 
 @pytest.mark.singular
