@@ -94,3 +94,108 @@ def test_a_recording_of_another_script_is_refused():
 def test_every_recording_knows_its_scripts():
     """recordings.py writes each step's script digest, so no recording replays unchecked."""
     assert all((case / "recorded" / "scripts.json").is_file() for case in RECORDED)
+
+
+def test_the_points_step_failing_says_none_found_before_the_step_that_failed():
+    """The terminal report's line where the points step failed (not a limit): no point
+    is shown, and the line says why there is none."""
+    case = GOLDEN / "cusp-and-tangent-circle"
+    replay = Replay.of_recording(case / "recorded")
+
+    def garbled(singular, script, *, step, **kw):
+        if step.endswith("-points"):
+            raise SingularFailed(step, "garbage in its output")
+        return replay.run(singular, script, step=step, **kw)
+
+    options = analysis.Options(Singular("replay"), runner=Runner(garbled, replay.first))
+    report = analysis.analyze(load_spec(case / "spec.yaml"), options)
+    assert report.status == "failed" and report.singular_points == []
+    assert report.not_computed  # what the line points to
+    lines = terminal_text(report).splitlines()
+    at = lines.index("Singular points")
+    # (no ": every mode is smooth and no two modes meet": that is said only of a
+    # finished analysis)
+    assert lines[at + 1] == "none found before the step that failed (see Not computed)"
+
+
+# The dyad in a slot (4 formulations: it substitutes c2 = -c1 + x, s2 = -s1 + y): its
+# recording's local steps were won by the first formulation; here the first three fail
+# at once and Lazard's method answers with the recorded output (the formulations print
+# the same keys: only their standard-basis algorithm differs), so the route note must
+# name Lazard's method and the three raced before it.
+DYAD = GOLDEN / "contact-order-3-dyad-in-a-slot"
+DYAD_ROUTE = ("local steps from the input equations and few generators of each mode, in "
+              "c1, s1, x, y after substituting c2 = -c1 + x, s2 = -s1 + y")
+
+
+def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
+    import re
+    import threading
+
+    from mmode import local
+    from mmode.singular.dialect import parse_output
+
+    folder = DYAD / "recorded"
+    replay = Replay.of_recording(folder)
+    local_step = re.compile(r"^\d+-point[\d+]+")
+    # The two batches race at once, as when the case was recorded on two cores: the
+    # first batch's winner waits until the second has started its race, so neither
+    # race's order is led by the other's winner (that would be "tried first").
+    monkeypatch.setattr(local, "cpu_count", lambda: 2)
+    second_started = threading.Event()
+    batches = sorted({local_step.match(p.stem).group() for p in folder.glob("*.out")
+                      if local_step.match(p.stem)})
+    assert len(batches) == 2  # the recording this test is written for
+
+    def lazard_wins(singular, script, *, step, **kw):
+        head = local_step.match(step)
+        if not head:
+            return replay.run(singular, script, step=step, **kw)
+        if head.group() == batches[1]:
+            second_started.set()
+        if not step.endswith("-lazard"):
+            raise SingularFailed(step, "stand-in: this formulation fails")
+        if head.group() == batches[0]:
+            second_started.wait(10)
+        recorded = folder / f"{head.group()}.out"
+        return parse_output(step, ["replay", str(recorded)], 0, recorded.read_text(), "",
+                            0.0, script, "replay")
+
+    options = analysis.Options(Singular("replay"), timeout=300,
+                               runner=Runner(lazard_wins, replay.first))
+    report = analysis.analyze(load_spec(DYAD / "spec.yaml"), options)
+    assert report.status == "ok" and not report.not_computed
+    note = (f"; {DYAD_ROUTE}; local standard bases by Lazard's method (homogenised) "
+            "(raced against 3 formulations before it in the list, it finished first)")
+    methods = [im.method for p in report.singular_points
+               for im in p.intersection_multiplicities]
+    assert methods and all(m.endswith(note) for m in methods)
+    # everything else is the recorded analysis, whose methods end with the first
+    # formulation's note (no race)
+    recorded = json.loads((folder / "report.json").read_text())
+    first = f"; {DYAD_ROUTE}; local standard bases by Mora's algorithm"
+    got = normalised(report.to_json())
+    for p in recorded["singular_points"]:
+        for im in p["intersection_multiplicities"]:
+            assert im["method"].endswith(first)
+            im["method"] = im["method"][:-len(first)] + note
+    got["timings"] = recorded["timings"] = None
+    assert got == recorded
+
+
+@pytest.mark.parametrize("place, before, ending", [
+    # the first formulation, no other joined: nothing added
+    (0, 0, ""),
+    # the race in the listed order (no earlier winners): those listed before it ran
+    (1, 1, " (raced against 1 formulation before it in the list, it finished first)"),
+    (3, 3, " (raced against 3 formulations before it in the list, it finished first)"),
+    # the race led by the formulation that won most points before (race_order)
+    (3, 0, " (tried first, as it finished first at the points before)"),
+    (0, 1, " (raced against 1 formulation tried before it, it finished first)"),
+    (1, 2, " (raced against 2 formulations tried before it, it finished first)"),
+])
+def test_the_route_note_says_where_the_winner_stood_in_the_race(place, before, ending):
+    from mmode.intersections import route_note
+    form = {"route": "R", "place": place, "tried_before": before}
+    assert route_note(form) == "; local steps from R" + ending
+    assert route_note(None) == route_note({}) == ""
