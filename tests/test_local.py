@@ -89,6 +89,67 @@ def test_every_formulation_gives_the_same_results(spec, monkeypatch):
         assert all(reference[q] == facts for q, facts in r.items()), k
 
 
+# Generic points of curves of the singular set, analysed within a coordinate section
+# (V ∩ L, L the section's planes): every formulation alone, Lazard's method among them
+# (its Hilbert series from the untranslated ideal, section planes included), must give
+# the values derived by hand in the specs' descriptions:
+CUSP_EDGE = ROOT / "tests" / "golden" / "cusp-cylinder-and-a-plane-through-its-edge" / "spec.yaml"
+CIRCLE = ROOT / "tests" / "golden" / "two-rotation-modes-meeting-along-a-circle" / "spec.yaml"
+
+
+def _cusp_edge_by_hand(point):
+    """(y^2 - x^3)(y - x) on a plane z = c.  At (0, 0, c): the cusp (e = 2) and the
+    line y = x (e = 1), the cone y^2 (y - x): the line y = 0 twice, y = x once; the cusp
+    (t^2, t^3) on y - x has order 2, so i = 2 = 2 * 1 (Rees: the cones meet only at 0),
+    transversal.  At (1, 1, c): the cusp is smooth with normal (-3, 2), the line's
+    normal (-1, 1): two lines 3x - 2y = 0 and x - y = 0, i = 1.  In coordinates centred
+    at the point, z (the section's plane) is in every component."""
+    if point["numeric"][:2] == ["0", "0"]:
+        return 3, [1, 2], {(("x - y", "z"), 1), (("y", "z"), 2)}, [(2, False)]
+    assert point["numeric"][:2] == ["1", "1"]
+    return 2, [1, 1], {(("3*x - 2*y", "z"), 1), (("x - y", "z"), 1)}, [(1, False)]
+
+
+def _circle_by_hand(point):
+    """q0 (q1 + q2 + q3) = 0 on the unit sphere, t = q1 q2, cut by t = 0: near a point
+    with q1 != 0 that is q2 = 0, and at (0, -+s, 0, +-s, 0) (s = sqrt(2)/2) the great
+    circle q0 = 0 has the tangent q0 = 0, q1 = q3 (centred: q1 - q3), the circle q1 + q3
+    = 0 the tangent q1 = q3 = 0 (q1 dq1 + q3 dq3 = 0 with dq1 + dq3 = 0): two smooth
+    branches, distinct lines, i = 1.  (On (0, 0, -+s, +-s, 0) q1 and q2 exchange.)"""
+    q0, q1, q2, q3, t = (complex(x) for x in point["numeric"])
+    assert abs(q0) + abs(t) < 1e-9 and abs(abs(q3) - 2 ** -0.5) < 1e-9
+    a, b = ("q1", "q2") if abs(q2) < 1e-9 else ("q2", "q1")
+    return 2, [1, 1], {(tuple(sorted(["t", b, f"{a} - q3", "q0"])), 1),
+                       (tuple(sorted(["t", b, a, "q3"])), 1)}, [(1, False)]
+
+
+@pytest.mark.parametrize("spec, by_hand, count", [  # about 2.5 s each
+    (CUSP_EDGE, _cusp_edge_by_hand, 3), (CIRCLE, _circle_by_hand, 4)],
+    ids=["cusp-and-plane-along-two-lines", "two-spheres-along-a-circle"])
+def test_every_formulation_gives_the_hand_values_within_a_section(spec, by_hand, count,
+                                                                   monkeypatch):
+    forms = FORMULATIONS(*_analysis_of(spec))
+    assert len(forms) == count and forms[-1]["lazard"]  # 4: the circle substitutes t
+    for k, form in enumerate(forms):
+        monkeypatch.setattr(local, "formulations", _alone(k))
+        report = analyze_json(spec, keep_scripts=None, timeout=60)
+        assert report["status"] == "ok" and not report["not_computed"], form["label"]
+        points = [p for p in report["singular_points"] if p["generic_point_of"]]
+        # every part got a generic point, each on a coordinate section
+        assert {p["generic_point_of"] for p in points} == set(
+            range(1, len(report["singular_set"]) + 1))
+        for p in points:
+            assert p["section_planes"], (form["label"], p["id"])
+            cone = p["tangent_cone"]
+            got = (p["multiplicity"], sorted(p["mode_multiplicities"].values()),
+                   {(tuple(sorted(c["generators"])), c["multiplicity"])
+                    for c in cone["components"]},
+                   [(im["value"], im["tangential"]) for im in p["intersection_multiplicities"]])
+            assert got == by_hand(p), (form["label"], p["id"])
+            for im in p["intersection_multiplicities"]:  # the formulation asked for
+                assert im["method"].endswith(form["route"]), (form["label"], im["method"])
+
+
 def _rotated(k):
     return lambda *args: (lambda forms: forms[k:] + forms[:k])(FORMULATIONS(*args))
 
