@@ -252,6 +252,24 @@ def test_a_constant_far_from_zero_is_shifted_away():
 
 
 @pytest.mark.singular
+def test_a_form_off_its_mean_can_give_the_smallest_field():
+    # The Tsai chart's second section of part 5, in three variables: v2 = u + 1, v1 =
+    # -u - 2, v3 = 0 with 7 u^2 + 21 u - 72 = 0 (7 (u + 1)^2 + 7 (u + 1) - 86 = 7 u^2 + 21 u -
+    # 72: v2's minimal polynomial is 7 T^2 + 7 T - 86, discriminant 2457, no square).  Sizes
+    # as mmode writes the field (a = 7 T): v2 gives a^2 + 7 a - 602 and its shifts to the
+    # mean (-1/2: by 0, 1) a^2 -+ 7 a - 602; v1 = -(v2) - 1 the same; v1 + v2 = -1
+    # separates nothing; v1 - v2 = -2 u - 3 gives a^2 - 2457; then v1 + 2 v2 = u gives
+    # a^2 + 21 a - 504, the least (its shifts to the mean -3/2, by 1 or 2, are 602 again):
+    # a form is kept unshifted although another one tried differs from it by a constant.
+    prime = ["7*v2^2+7*v2-86", "v1+v2+1", "v3"]
+    values = _run_points(None, 0, primes=[prime], small=True)
+    T = sp.Symbol("T")
+    monic, coords, _ = _field(values["prime.1.shape"], prime)
+    assert monic == [-504, 21, 1]
+    assert coords == {"v1": -T - 2, "v2": T + 1, "v3": 0}
+
+
+@pytest.mark.singular
 def test_a_section_far_from_zero_gets_the_shifted_field():
     # The curve v1 = 1000 +- sqrt(2 + v3^2), v2 = -1000 - v3 (irreducible: 2 + v3^2 is
     # no square in Q(v3)); its independent variable is v3 (leading terms v1^2, v2).  The
