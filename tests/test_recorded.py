@@ -199,3 +199,57 @@ def test_the_route_note_says_where_the_winner_stood_in_the_race(place, before, e
     form = {"route": "R", "place": place, "tried_before": before}
     assert route_note(form) == "; local steps from R" + ending
     assert route_note(None) == route_note({}) == ""
+
+
+def _replayed_with(case, change):
+    """case's analysis replayed, each step's outcome passed through change(step, answer)
+    where answer() gives the recorded result (its script digest checked)."""
+    replay = Replay.of_recording(case / "recorded")
+
+    def run(singular, script, *, step, **kw):
+        return change(step, lambda: replay.run(singular, script, step=step, **kw))
+
+    options = analysis.Options(Singular("replay"), timeout=300,
+                               runner=Runner(run, replay.first))
+    return analysis.analyze(load_spec(case / "spec.yaml"), options)
+
+
+def test_a_limit_at_one_point_lists_the_pairs_left_to_the_modular_route():
+    """The cone and the tangent curve: at q2 (over Q(sqrt 2)) the pair is left to the
+    modular route of the next stage; when q1's run hits the time limit the stage stops
+    there, that stage does not run, and both are listed as not computed."""
+    from mmode.errors import SingularTimeout
+
+    def q1_times_out(step, answer):
+        if step.startswith("04-point1"):
+            raise SingularTimeout(step, 300.0)
+        return answer()
+
+    report = _replayed_with(GOLDEN / "cone-surface-and-tangent-curve-at-sqrt2", q1_times_out)
+    assert report.status == "timeout"
+    assert "the local analysis (modes, tangent cone, multiplicities) at q1" in \
+        report.not_computed
+    assert "the intersection multiplicities left to the modular route at q2.1, q2.2" in \
+        report.not_computed
+
+
+def test_an_unreadable_point_output_lists_the_points_not_read():
+    """A point's run that finished but printed no tangent cone (a missing key): the step
+    failed, and the points not read before it are said to be not computed."""
+    from mmode.singular.dialect import parse_output
+
+    case = GOLDEN / "cusp-and-tangent-circle"
+
+    def cone_missing(step, answer):
+        result = answer()
+        if step != "05-point2":
+            return result
+        text = (case / "recorded" / f"{step}.out").read_text()
+        text = "\n".join(line for line in text.splitlines()
+                         if not line.startswith("@@R p1.cone.gens "))
+        return parse_output(step, ["replay"], 0, text, "", 0.0, "", "replay")
+
+    report = _replayed_with(case, cone_missing)
+    assert report.status == "failed"
+    assert [line for line in report.not_computed if "not read" in line] == [
+        "the local analysis at the points not read before step 05-point2, point 1 failed"]
