@@ -513,3 +513,69 @@ def test_a_rigid_assembly_is_not_said_to_keep_anything_throughout_its_motion(tmp
     r = mmode("analyze", str(spec))
     assert r.returncode == 0
     assert "yes (rigid)" in r.stdout and "throughout its motion" not in r.stdout
+
+
+# --- wordings no recording shows (tests/test_recorded.py pins those that one does) ---
+
+GOLDEN_REPORTS = ROOT / "tests" / "golden"
+
+
+def _golden(case: str) -> Report:
+    path = GOLDEN_REPORTS / case / "recorded" / "report.json"
+    return Report.from_json(json.loads(path.read_text()), case)
+
+
+@pytest.mark.parametrize("form, degree, words", [
+    # the lines through the origin of z = x + y, f(x, y) = 0, counted by hand:
+    ("x^2 - 2*y^2", 2, ", all real"),                       # x = +-sqrt 2 y
+    ("x^3 - 2*y^3", 3, ", 1 of them real"),                 # x = 2^(1/3) w y, w^3 = 1
+    ("x^2 + y^2", 2, ", none real (complex conjugate)"),    # x = +-i y
+])
+def test_the_words_for_a_cone_components_real_lines(form, degree, words):
+    from types import SimpleNamespace
+
+    from mmode.results import Component, Field
+    from mmode.wording import _real_lines_words
+    component = Component(["z - x - y", form], 1, 1, False, degree)
+    point = SimpleNamespace(real=True, field=Field(1, None, None, None))
+    assert _real_lines_words(component, ["x", "y", "z"], point) == words
+
+
+def test_the_words_for_a_linear_space_and_an_undecided_component():
+    from types import SimpleNamespace
+
+    from mmode.results import Component, Field
+    from mmode.wording import _real_lines_words
+    real = SimpleNamespace(real=True, field=Field(1, None, None, None))
+    conjugate = SimpleNamespace(real=False, field=Field(2, "a^2 + 1", "i", "1i"))
+    plane = Component(["z"], 2, 1, False, 1)  # the plane z = 0: one linear space
+    line = Component(["z", "x - y"], 1, 1, False, 1)
+    conic = Component(["z", "x^2 - 2*y^2"], 1, 1, False, 2)
+    assert _real_lines_words(plane, ["x", "y", "z"], real) == ", real"
+    assert _real_lines_words(plane, ["x", "y", "z"], conjugate) == ""
+    assert _real_lines_words(line, ["x", "y", "z"], real) == ", real"
+    # over Q(a) at a complex point: a line of the point's field is not real there, and
+    # a degree-2 component over Q(a) is not counted (not read off)
+    assert _real_lines_words(line, ["x", "y", "z"], conjugate) == ""
+    assert _real_lines_words(conic, ["x", "y", "z"], conjugate) == ""
+
+
+def test_no_two_modes_meet_as_far_as_computed():
+    from mmode.wording import summary
+    report = _golden("unit-quaternion-two-poles")  # two modes that never meet
+    assert "No two modes meet." in summary(report)
+    report.not_computed = ["the local analysis (modes, tangent cone, multiplicities) at q1"]
+    assert "No two modes meet (as far as computed)." in summary(report)
+
+
+def test_a_unit_constraint_of_the_spec_is_said_to_be_one():
+    from mmode.wording import rotations_line
+    report = _golden("unit-quaternion-two-poles")
+    assert rotations_line(report) == (
+        "Rotations (q and -q are the same pose): (q0, q1, q2, q3), unit constraint "
+        "q0^2 + q1^2 + q2^2 + q3^2 - 1 added by mmode")
+    for group in report.mechanism["rotations"]:
+        group["added"] = False
+    assert rotations_line(report) == (
+        "Rotations (q and -q are the same pose): (q0, q1, q2, q3), unit constraint "
+        "q0^2 + q1^2 + q2^2 + q3^2 - 1 (an equation of the spec)")
