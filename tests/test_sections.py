@@ -252,6 +252,20 @@ def test_a_constant_far_from_zero_is_shifted_away():
 
 
 @pytest.mark.singular
+def test_a_golden_orbit_far_from_the_origin_is_written_over_a_small_field():
+    # The golden case's description: the line y = -1000 and the parabola y = (x -
+    # 1000)^2 - 1002 cross at x = 1000 +- sqrt 2; x - 1000 = +-sqrt 2 generates the
+    # field with a^2 - 2 (x itself: a^2 - 2000 a + 999998), so a = +-sqrt 2 there.
+    report = analyze_json(ROOT / "tests" / "golden" /
+                          "line-and-parabola-crossing-far-from-the-origin" / "spec.yaml")
+    points = {tuple(p["coordinates"]): p["field"] for p in report["singular_points"]}
+    assert set(points) == {("1000 + sqrt(2)", "-1000"), ("1000 - sqrt(2)", "-1000")}
+    assert {f["minpoly"] for f in points.values()} == {"a^2 - 2"}
+    assert points[("1000 + sqrt(2)", "-1000")]["root"] == "sqrt(2)"
+    assert points[("1000 - sqrt(2)", "-1000")]["root"] == "-sqrt(2)"
+
+
+@pytest.mark.singular
 def test_a_form_off_its_mean_can_give_the_smallest_field():
     # The Tsai chart's second section of part 5, in three variables: v2 = u + 1, v1 =
     # -u - 2, v3 = 0 with 7 u^2 + 21 u - 72 = 0 (7 (u + 1)^2 + 7 (u + 1) - 86 = 7 u^2 + 21 u -
