@@ -252,6 +252,21 @@ def test_a_constant_far_from_zero_is_shifted_away():
 
 
 @pytest.mark.singular
+def test_a_constant_half_is_shifted_away_too():
+    # By hand: v1 = 1/2 +- sqrt 2 (4 v1^2 - 4 v1 - 7 = 0), v2 = 1/2, v3 = 0.  The forms
+    # with v2 or v3 are skipped (a constant variable), so v1 alone is left: as it is,
+    # a = 2 v1 = 1 +- 2 sqrt 2 gives a^2 - 2 a - 7, and so do its integer shifts next
+    # to the mean 1/2 (v1 - 1: a^2 + 2 a - 7).  The skipped v1 - v2 = +-sqrt 2, which is
+    # v1 shifted by its mean, gives a^2 - 2: the field must be that, v1 = a + 1/2.
+    prime = ["4*v1^2-4*v1-7", "2*v2-1", "v3"]
+    values = _run_points(None, 0, primes=[prime], small=True)
+    T = sp.Symbol("T")
+    monic, coords, _ = _field(values["prime.1.shape"], prime)
+    assert monic == [-2, 0, 1]
+    assert coords == {"v1": T + sp.Rational(1, 2), "v2": sp.Rational(1, 2), "v3": 0}
+
+
+@pytest.mark.singular
 def test_a_golden_orbit_far_from_the_origin_is_written_over_a_small_field():
     # The golden case's description: the line y = -1000 and the parabola y = (x -
     # 1000)^2 - 1002 cross at x = 1000 +- sqrt 2; x - 1000 = +-sqrt 2 generates the
