@@ -261,7 +261,8 @@ def test_tsai_unit_quaternion_has_six_primes_and_five_operation_modes(tmp_path):
     assert (built.variables, built.rotations) == (library.variables, library.rotations)
     assert sorted(sorted(e.terms.items()) for e in built.equations) == \
         sorted(sorted(e.terms.items()) for e in library.equations)
-    # The whole analysis finishes (its local steps too, within a minute here).
+    # The whole analysis finishes, its local steps too (the default limits, as the golden
+    # case runs it; it was asked to finish within 60 s per step before it was shared).
     report = analyze_json(ROOT / "mechanisms" / "tsai-3upu-unit-quaternion.yaml")
     assert report["status"] == "ok" and not report["not_computed"]
     assert len(report["modes"]) == 6
