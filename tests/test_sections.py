@@ -361,6 +361,21 @@ def test_where_no_small_form_separates_the_first_mixture_that_does_is_taken():
     assert sp.Poly(m, T).monic().as_expr() == sp.expand(expected)
 
 
+@pytest.mark.singular
+def test_where_no_small_form_separates_a_constant_far_from_zero_is_shifted_away_too():
+    # The grid above moved to v1 = 998..1002: separating is unchanged by a translation,
+    # so again no small form separates and 2 v1 + 5 v2 (+ 17 v3) is the first mixture
+    # that does, now with the values 2000 + 2 a + 5 b (mean 2000).  Shifted by it, the
+    # points are over the grid's own T-values 2 a + 5 b (v1 = 1000 + a).
+    grid = [" * ".join(f"(v1{-1000 - k:+d})" for k in range(-2, 3)),
+            " * ".join(f"(v2{-k:+d})" for k in range(-2, 3)), "v3"]
+    values = _run_points(None, 0, primes=[grid], small=True)
+    T = sp.Symbol("T")
+    monic, _, _ = _field(values["prime.1.shape"], grid)
+    expected = sp.prod(T - 2 * a - 5 * b for a in range(-2, 3) for b in range(-2, 3))
+    assert monic == [int(c) for c in reversed(sp.Poly(expected, T).all_coeffs())]
+
+
 # --- small fields: no generic point over a field with big coefficients ---
 
 def _small_field_cases():
