@@ -4,7 +4,8 @@ extra key, or a value of the wrong kind, is a bug in mmode and fails at once, be
 Singular runs, instead of a Jinja error deep in a template or a key a template
 silently ignores.  What each key means is in render.py's docstring.
 
-Checked: every key is declared, every required key is present, and each value's
+Checked: every key is declared, every required key is present (and the optional
+ones a template needs once another key is non-empty, NEEDED_WITH), and each value's
 outer type (str, int, bool, list, dict, or None where allowed); a ``list[str]``'s
 items are strings too (what reaches a script is text mmode generated).
 """
@@ -91,6 +92,14 @@ CONTEXTS: dict[str, type] = {
 }
 
 
+# Optional keys a template needs once another key is non-empty: points.sing.j2 takes
+# the sections' modes and other primes only where there are sections (real.py's mode
+# sections alone pass none).
+NEEDED_WITH: dict[str, dict[str, tuple[str, ...]]] = {
+    "points.sing.j2": {"sections": ("modes", "others", "other_parts")},
+}
+
+
 def check_context(template: str, context: dict) -> None:
     """Raise TypeError where ``context`` is not what ``template`` declares."""
     declared = CONTEXTS.get(template)
@@ -100,6 +109,9 @@ def check_context(template: str, context: dict) -> None:
     problems = [f"unknown key {k!r}" for k in context if k not in hints]
     problems += [f"missing key {k!r}" for k in sorted(declared.__required_keys__)
                  if k not in context]
+    problems += [f"missing key {k!r} (needed with {given!r})"
+                 for given, keys in NEEDED_WITH.get(template, {}).items()
+                 if context.get(given) for k in keys if k not in context]
     problems += [f"{k!r} is {type(v).__name__}, not {_name(hints[k])}"
                  for k, v in context.items() if k in hints and not _fits(v, hints[k])]
     if problems:

@@ -125,6 +125,9 @@ def test_a_missing_key_and_the_optional_ones():
     context = _points_context()
     check_context("points.sing.j2", context)  # the optional keys may be left out
     check_context("points.sing.j2", dict(context, small_forms=None, modes=[["v1"]]))
+    with pytest.raises(TypeError, match=r"^points.sing.j2: missing key 'modes' \(needed "
+                       r"with 'sections'\); missing key 'others'"):
+        check_context("points.sing.j2", dict(context, sections=[{"prime": ["v1"]}]))
     del context["primes"]
     with pytest.raises(TypeError, match=r"^points.sing.j2: missing key 'primes'$"):
         render_script("points.sing.j2", **context)
