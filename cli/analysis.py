@@ -90,7 +90,8 @@ STAGES = (
           "steps", "generators", lambda ctx, o: few_generators(ctx, o.decomposition, o.points),
           wanted=lambda ctx, o: bool(o.points and o.points.orbits), quiet_when_idle=True),
     Stage("analyse_points", "tangent cones and intersection multiplicities", "local",
-          lambda ctx, o: analyse_points(ctx, o.decomposition, o.points, o.generators)),
+          lambda ctx, o: analyse_points(ctx, o.decomposition, o.points, o.generators,
+                                        o.images)),
     Stage("confirm_multiplicities", "intersection multiplicities over number fields, "
           "modulo primes and exactly", "confirmations",
           lambda ctx, o: confirm.confirm_multiplicities(ctx, o.decomposition, o.points,

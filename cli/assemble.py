@@ -158,6 +158,12 @@ def singular_points(ctx: Context, outs: Outputs) -> list[SingularPoint]:
                 point.mode_multiplicities = dict(facts.mode_multiplicities)
                 point.tangent_cone = facts.tangent_cone
                 point.intersection_multiplicities = list(facts.intersections)
+                change = facts.carried_from
+                if change is not None:
+                    point.carried_from = {
+                        "orbit": change.source + 1,
+                        "points": [q.id for q in points.orbits[change.source].points],
+                        "negated": list(change.group)}
             out.append(point)
     return out
 

@@ -138,6 +138,8 @@ class PointLocal:
     intersections: tuple[IntersectionMultiplicity, ...]
     deferred: tuple[tuple[int, int], ...] = ()  # pairs left to the confirm stage
     formulation: Mapping | None = None  # the formulation that finished (see local)
+    # symmetry.SignChange: carried from another orbit by q -> -q, not computed here
+    carried_from: object | None = None
 
 
 @dataclass(frozen=True)

@@ -20,18 +20,19 @@ a number field that need the delta-adic basis are left to the next stage
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from .context import Context, Stopped, as_values
 from .errors import MmodeError, ResourceLimit, SingularFailed, SingularTimeout
-from .facts import (Decomposition, Generators, LocalResults, Orbit, PointLocal, Points,
-                    frozen_map)
+from .facts import (Decomposition, Generators, LocalResults, OperationImages, Orbit,
+                    PointLocal, Points, frozen_map)
 from .formulations import formulations, race, race_order
 from .intersections import read_pair, route_note
 from .points import poly_in_a
 from .polynomials import to_singular
 from .results import Component, TangentCone
 from .singular import RunResult, cpu_count
+from .symmetry import carried_note, carried_orbits, carry_values
 
 BATCH_POINTS = 4  # beyond this many orbits per core, each orbit runs on its own
 
@@ -41,6 +42,8 @@ class _Found:
     """The stage's own output while it is built (orbit index -> PointLocal)."""
 
     at: dict = field(default_factory=dict)
+    # orbit index -> (its results as printed, the formulation): carried by a sign change
+    printed: dict = field(default_factory=dict)
     real_motions: set = field(default_factory=set)
     not_computed: list = field(default_factory=list)
 
@@ -97,11 +100,14 @@ def local_formulations(ctx: Context, dec: Decomposition, gens: Generators | None
 
 
 def analyse_points(ctx: Context, dec: Decomposition, points: Points,
-                   gens: Generators | None = None) -> LocalResults:
+                   gens: Generators | None = None,
+                   images: OperationImages | None = None) -> LocalResults:
     """At each orbit (once for all its conjugates): modes through it, multiplicities,
     tangent cone and its components, intersection multiplicities of pairs of modes.
     A part's second section runs only where its first section's values are not
-    already the least possible (see least_values)."""
+    already the least possible (see least_values).  Of two isolated orbits a sign
+    change q -> -q swaps (``images``, the rotations stage's), the second's facts are
+    carried from the first's (symmetry.py), not computed again."""
     orbits = points.orbits
     if not orbits:
         return LocalResults()
@@ -109,7 +115,8 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
     contexts = [point_context(ctx, orbit, ctx.options.multiplicity) for orbit in orbits]
     forms = local_formulations(ctx, dec, gens)
     found = _Found()
-    first = [k for k, o in enumerate(orbits) if not o.check]
+    carried = carried_orbits(dec, points, images, ctx.mechanism.variables)
+    first = [k for k, o in enumerate(orbits) if not o.check and k not in carried]
     least: dict[int, int] = {}
     try:
         failure = _run_points(ctx, dec, orbits, pairs, contexts, forms, first, found)
@@ -127,6 +134,7 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
         failure = e
         found.not_computed.append("the local analysis at the points not read before "
                                   f"step {e.step} failed")
+    _carry_all(ctx, dec, orbits, pairs, carried, found)
     result = LocalResults(at=frozen_map(found.at), least=frozen_map(least),
                           real_motions=frozenset(found.real_motions),
                           not_computed=tuple(found.not_computed))
@@ -141,6 +149,38 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
                     + ", ".join(dict.fromkeys(deferred)),))
         raise Stopped(failure, result)
     return result
+
+
+def _carry_all(ctx: Context, dec: Decomposition, orbits, pairs, carried: dict,
+               found: _Found) -> None:
+    """The carried orbits' facts, from their sources' (listed as not computed where
+    the source was not)."""
+    for k, change in sorted(carried.items()):
+        if change.source not in found.at:
+            _not_computed_at(orbits, [k], found)
+            continue
+        v, form = found.printed[change.source]
+        extra = ("a",)
+        carried = carry_values(v, change, lambda text: ctx.parse(text, extra),
+                               lambda polys: ",".join(to_singular(p, ctx.names + list(extra))
+                                                      for p in polys))
+        facts = read_local(ctx, dec, orbits[k],
+                           as_values(carried, f"{getattr(v, 'step', '')} (carried)"),
+                           pairs, form)
+        ids = ", ".join(p.id for p in orbits[change.source].points)
+        note = "; " + carried_note(ids, change)
+        for im in facts.intersections:
+            if im.method != "deferred":  # the confirm stage's mark: computed there, at k
+                im.method += note
+        found.at[k] = replace(facts, carried_from=change)
+        _add_real_motions(orbits[k], facts, found)
+
+
+def _add_real_motions(orbit: Orbit, facts: PointLocal, found: _Found) -> None:
+    """A real point where a mode is smooth: a real motion."""
+    if any(p.real for p in orbit.points):
+        found.real_motions |= {m for m in facts.modes
+                               if facts.mode_multiplicities[str(m)] == 1}
 
 
 def mode_pairs(dec: Decomposition) -> list[tuple[int, int]]:
@@ -320,10 +360,8 @@ def _read_batch(ctx, dec, orbits, pairs, batch: list[int], values, form,
         if v.get("point.done") == "1":
             facts = read_local(ctx, dec, orbits[k], v, pairs, form)
             found.at[k] = facts
-            # a real point where a mode is smooth: a real motion
-            if any(p.real for p in orbits[k].points):
-                found.real_motions |= {m for m in facts.modes
-                                       if facts.mode_multiplicities[str(m)] == 1}
+            found.printed[k] = (v, form)
+            _add_real_motions(orbits[k], facts, found)
         else:
             unfinished.append(k)
     return unfinished

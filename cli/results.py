@@ -101,6 +101,10 @@ class SingularPoint:
     # with rotations, an isolated point's orbit's image under each sign change as
     # Singular found it (its prime mapped): [{"negated": [...], "orbit": j}]
     orbit_images: list = field(default_factory=list)
+    # where the local facts were carried from another isolated orbit by a sign change
+    # q -> -q, not computed at this point: {"orbit": the source orbit, "points": its
+    # point ids, "negated": [...]}
+    carried_from: dict | None = None
 
 
 @dataclass
@@ -151,7 +155,8 @@ class Report:
         for point, p in zip(data["singular_points"], self.singular_points):
             # written where they say something (a generic point on a section): reports
             # without them read back to the same text
-            for key in ("section", "section_planes", "second_section_agrees", "orbit_images"):
+            for key in ("section", "section_planes", "second_section_agrees", "orbit_images",
+                        "carried_from"):
                 if point[key] in (None, []):
                     del point[key]
             point["numeric_values"] = [numeric_value(z) for z in p.numeric]

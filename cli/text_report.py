@@ -192,6 +192,12 @@ class _TextFormatter(Formatter):
                                       f" at {q.id}" for q in points if q.orbit == p.orbit)
                     out.append(f"Field: Q({p.field.generator}), {p.field.minpoly} = 0 ({roots}); the results "
                                "hold at each conjugate point")
+                if p.carried_from:
+                    group = ", ".join(p.carried_from["negated"])
+                    out.append(f"Local facts carried from {', '.join(p.carried_from['points'])} "
+                               f"by the sign change ({group}) -> -({group}), which maps "
+                               "those points onto these and permutes the modes (not "
+                               "computed again)")
                 if p.tangent_cone:
                     tc = p.tangent_cone
                     out.append("Tangent cone (coordinates centred at the point): "
