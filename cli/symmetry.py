@@ -11,16 +11,20 @@ with the negated variables' signs changed, each pair's intersection multiplicity
 (sigma x sigma maps the doubled space's diagonal ideal to itself, and a minimal
 reduction to one) under the renamed pair.  Only isolated orbits are carried (a part's
 generic point lies on a section of its own choosing), and only where the image
-orbit's points are exactly sigma of the source's, written in the same primitive
-element: q'(a) = sigma(q(a)), with the same minimal polynomial, so that the
-coefficients in a of the cone's generators mean the same.  Anything else is
-analysed as before.
+orbit's points are shown to be exactly sigma of the source's (exact_image): rational
+points compared, or over a field the same minimal polynomial with q'(phi(a)) =
+sigma(q(a)) for phi(a) = a or a quadratic's conjugate (both involutions, so the
+coefficients in a of the cone's generators are carried by a -> phi(a)).  Anything
+else is analysed as before.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from fractions import Fraction
+
+from . import numberfield as nf
 
 from .facts import Decomposition, OperationImages, Points
 from .points import poly_in_a
@@ -38,6 +42,8 @@ class SignChange:
     negated: tuple[int, ...]
     group: tuple[str, ...]  # the variables negated, in the user's names
     modes: tuple[tuple[int, int], ...]  # (mode id, its image)
+    # the source's generator a as c0 + c1 * the target's (exact_image)
+    field_map: tuple = (Fraction(0), Fraction(1))
 
 
 def carried_orbits(dec: Decomposition, points: Points, images: OperationImages | None,
@@ -63,9 +69,11 @@ def carried_orbits(dec: Decomposition, points: Points, images: OperationImages |
             if modes is None or not _same_numbering(dec, points, (s, t)):
                 continue
             negated = tuple(sorted(variables.index(name) for name in group))
-            if not exact_image(points.orbits[s], points.orbits[t], negated):
+            phi = exact_image(points.orbits[s], points.orbits[t], negated)
+            if phi is None:
                 continue
-            out[t] = SignChange(s, t, negated, tuple(group), tuple(sorted(modes.items())))
+            out[t] = SignChange(s, t, negated, tuple(group), tuple(sorted(modes.items())),
+                                phi)
             taken |= {s, t}
     return out
 
@@ -93,19 +101,47 @@ def _same_numbering(dec: Decomposition, points: Points, indices) -> bool:
     return True
 
 
-def exact_image(source, target, negated) -> bool:
-    """Whether target's points are sigma(source's) in one primitive element:
-    the same minimal polynomial and g'_k(a) = -g_k(a) for negated k, else g_k(a)."""
-    if tuple(source.minpoly) != tuple(target.minpoly) or \
-            len(source.coordinates) != len(target.coordinates):
-        return False
-    for k, (g, h) in enumerate(zip(source.coordinates, target.coordinates)):
-        want = poly_in_a(g)
-        if k in negated:
-            want = -want
-        if want != poly_in_a(h):
-            return False
-    return True
+def exact_image(source, target, negated):
+    """How the primitive elements correspond where target's points are exactly
+    sigma(source's): (c0, c1), source's a = c0 + c1 * target's a (as polynomials
+    printed over Q(a) are carried: a replaced so); None where they are not shown to.
+    Rational points: their coordinates compared (no a is printed over Q).  Over a
+    field: the same minimal polynomial and g'_k(phi(a)) = -g_k(a) for negated k
+    (else g_k(a)), with phi(a) = a or, for a quadratic a^2 + m1 a + m0, the
+    conjugate -m1 - a (an involution of Q(a))."""
+    if len(source.coordinates) != len(target.coordinates) or \
+            source.degree != target.degree or source.degree < 1:
+        return None
+    if source.degree == 1:
+        at = [nf.evaluate(g, -source.minpoly[0]) for g in source.coordinates]
+        to = [nf.evaluate(g, -target.minpoly[0]) for g in target.coordinates]
+        want = [-x if k in negated else x for k, x in enumerate(at)]
+        return (Fraction(0), Fraction(1)) if want == to else None
+    if tuple(source.minpoly) != tuple(target.minpoly):
+        return None
+    maps = [(Fraction(0), Fraction(1))]
+    if source.degree == 2:
+        maps.append((-Fraction(source.minpoly[1]), Fraction(-1)))
+    for phi in maps:
+        if all(substitute_a(poly_in_a(h), 0, phi) ==
+               (-poly_in_a(g) if k in negated else poly_in_a(g))
+               for k, (g, h) in enumerate(zip(source.coordinates, target.coordinates))):
+            return phi
+    return None
+
+
+def substitute_a(p: Poly, index: int, phi) -> Poly:
+    """p with its variable ``index`` (the field's generator a) replaced by c0 + c1*a."""
+    c0, c1 = phi
+    if (c0, c1) == (0, 1):
+        return p
+    n = p.nvars
+    image = Poly.const(n, c0) + Poly.var(n, index).scale(c1)
+    out = Poly(n)
+    for e, c in p.terms.items():
+        rest = Poly(n, {tuple(0 if k == index else x for k, x in enumerate(e)): c})
+        out = out + rest * image ** e[index]
+    return out
 
 
 def sign_changed(p: Poly, negated) -> Poly:
@@ -185,8 +221,9 @@ def carry_values(values, change: SignChange, parse, emit) -> dict:
             if pair.group(3) == "minimal_reduction":
                 text = ",".join(_carry_linear_form(t, negated) for t in text.split(","))
         elif _CONE_GENS.fullmatch(key):
-            polys = [_leading_sign_positive(sign_changed(p, negated), p.nvars - 1)
-                     for p in parse(text)]
+            polys = [_leading_sign_positive(
+                         substitute_a(sign_changed(p, negated), p.nvars - 1, change.field_map),
+                         p.nvars - 1) for p in parse(text)]
             text = emit(polys) if polys else "0"
         out[key] = text
     return out
