@@ -232,7 +232,7 @@ def carry_values(values, change: SignChange, parse, emit) -> dict:
 def carried_note(source_id: str, change: SignChange) -> str:
     """The method text of a carried orbit's facts."""
     shown = ", ".join(change.group)
-    swapped = ", ".join(f"V{i} <-> V{j}" for i, j in change.modes if i < j)
+    swapped = "; ".join(f"swapping V{i} and V{j}" for i, j in change.modes if i < j)
     return (f"carried from {source_id} by the sign change ({shown}) -> -({shown}), a "
             f"linear automorphism of the c-space that maps {source_id} to this point and "
             f"the modes to the modes ({swapped or 'each to itself'})")
