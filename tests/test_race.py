@@ -113,3 +113,39 @@ def test_the_formulation_that_won_most_leads_and_the_others_join_within_a_bound(
     assert race_order(3, [(2, 1.0), (0, 0.1), (2, 3.0)]) == ([2, 0, 1], 6.0)
     assert race_order(2, [(1, 0.01)]) == ([1, 0], SLICE_SECONDS)  # at least a slice
     assert race_order(2, [(0, 600.0)]) == ([0, 1], LEAD_CAP)  # a stall is overtaken
+
+
+def test_more_batches_than_cores_start_with_a_probe_then_the_costliest(monkeypatch):
+    """Four single-orbit batches on two cores, two formulations: the first orbit of
+    the least field degree races alone, both formulations at once (no other batch
+    starts before it ends); then the orbits over Q(a) of degree 2 start before the
+    rational one left; the results come back in the orbits' order."""
+    from conftest import ROOT
+    from mmode.context import Context, Options
+    from mmode.singular import Runner, Singular
+    from mmode.spec import load_spec
+    monkeypatch.setattr(local, "cpu_count", lambda: 2)
+    t0 = time.monotonic()
+    started, ended = {}, {}
+
+    def run(singular, script, *, step, timeout, keep_dir=None, cancel=None):
+        started[step] = time.monotonic() - t0
+        if cancel.wait(0.05 if step.endswith("-f1") else 0.3):
+            raise Cancelled(step)
+        ended[step] = time.monotonic() - t0
+        return RunResult(step, {"p1.point.done": "1"}, 0.05)
+
+    spec = ROOT / "tests" / "golden" / "parabola-and-tangent-line" / "spec.yaml"
+    ctx = Context(load_spec(spec), Options(Singular("stand-in"), runner=Runner(run=run)))
+    forms = [{"label": "f0"}, {"label": "f1"}]
+    got = [batch for batch, _, error, form in local.run_point_batches(
+        ctx, lambda step, points: "", [{}] * 4, [[0], [1], [2], [3]], forms,
+        degrees=[2, 1, 2, 1])]
+    assert got == [[0], [1], [2], [3]]
+    probe = "02-point2"  # the first orbit of degree 1
+    assert started[probe] < 0.1 and started[probe + "-f1"] < 0.1  # at once: two cores
+    assert min(t for step, t in started.items() if not step.startswith(probe)) >= \
+        ended[probe + "-f1"]
+    first = {k: min(t for step, t in started.items() if step.startswith(f"0{k}-"))
+             for k in (1, 3, 4)}
+    assert first[1] < first[4] and first[3] < first[4]
