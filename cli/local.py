@@ -167,8 +167,7 @@ def _carry_all(ctx: Context, dec: Decomposition, orbits, pairs, carried: dict,
         facts = read_local(ctx, dec, orbits[k],
                            as_values(carried, f"{getattr(v, 'step', '')} (carried)"),
                            pairs, form)
-        ids = ", ".join(p.id for p in orbits[change.source].points)
-        note = "; " + carried_note(ids, change)
+        note = "; " + carried_note([p.id for p in orbits[change.source].points], change)
         for im in facts.intersections:
             if im.method != "deferred":  # the confirm stage's mark: computed there, at k
                 im.method += note

@@ -229,10 +229,12 @@ def carry_values(values, change: SignChange, parse, emit) -> dict:
     return out
 
 
-def carried_note(source_id: str, change: SignChange) -> str:
-    """The method text of a carried orbit's facts."""
+def carried_note(source_ids: list[str], change: SignChange) -> str:
+    """The method text of a carried orbit's facts (``source_ids``: its source's points)."""
+    source_id = ", ".join(source_ids)
     shown = ", ".join(change.group)
     swapped = "; ".join(f"swapping V{i} and V{j}" for i, j in change.modes if i < j)
+    where = "this point" if len(source_ids) == 1 else "this orbit's points"
     return (f"carried from {source_id} by the sign change ({shown}) -> -({shown}), a "
-            f"linear automorphism of the c-space that maps {source_id} to this point and "
+            f"linear automorphism of the c-space that maps {source_id} to {where} and "
             f"the modes to the modes ({swapped or 'each to itself'})")
