@@ -105,12 +105,13 @@ LEAD_FACTOR = 2.0  # the leader's slice: this many times its median time at earl
 LEAD_CAP = 10.0  # but no longer: a leader that stalls at one unusual orbit is overtaken
 
 
-def race_order(count: int, wins: list[tuple[int, float]]) -> tuple[list[int], float | None]:
+def race_order(count: int, wins: list[tuple[int, float]],
+               cap: float = LEAD_CAP) -> tuple[list[int], float | None]:
     """The order the ``count`` formulations join the next orbit's race in, and the slice
     each waits (None: SLICE_SECONDS), from the earlier races' winners [(place,
     seconds)]: the formulation that won most of them first (ties: the listed order),
     the others each after LEAD_FACTOR times its median time there, at least a slice and
-    at most LEAD_CAP.
+    at most ``cap`` (LEAD_CAP; the local stage scales it by the orbit's field degree).
     Orbits of one analysis are alike: on the unit-quaternion Tsai Lazard's method won
     every point, in 5-16 s each, while the two formulations joining half a second
     ahead of it stalled beside it on the same core, taking two thirds of it."""
@@ -120,7 +121,7 @@ def race_order(count: int, wins: list[tuple[int, float]]) -> tuple[list[int], fl
     leader = min(range(count), key=lambda p: (-tally[p], p))
     times = sorted(s for p, s in wins if p == leader)
     order = [leader] + [p for p in range(count) if p != leader]
-    return order, max(SLICE_SECONDS, min(LEAD_CAP, LEAD_FACTOR * times[len(times) // 2]))
+    return order, max(SLICE_SECONDS, min(cap, LEAD_FACTOR * times[len(times) // 2]))
 
 
 def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading.Event,

@@ -26,7 +26,7 @@ from .context import Context, Stopped, as_values
 from .errors import MmodeError, ResourceLimit, SingularFailed, SingularTimeout
 from .facts import (Decomposition, Generators, LocalResults, OperationImages, Orbit,
                     PointLocal, Points, frozen_map)
-from .formulations import formulations, race, race_order
+from .formulations import LEAD_CAP, formulations, race, race_order
 from .intersections import read_pair, route_note
 from .points import poly_in_a
 from .polynomials import to_singular
@@ -300,8 +300,12 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
             if cancel.is_set():  # the caller is gone: it reads no outcome
                 return
             alike = [(p, t) for p, t, c in list(wins) if c == costs[k]]
+            # over Q(a) of degree d the same steps cost more (the Tsai's orbits over
+            # Q(sqrt 3): 10-15 s in Lazard's method, over Q 4-8 s): the leader's cap
+            # is d times LEAD_CAP, where a racer joining at 10 s only took a core
             order_k, slice_seconds = race_order(
-                len(runs), alike or [(p, t) for p, t, _ in list(wins)])
+                len(runs), alike or [(p, t) for p, t, _ in list(wins)],
+                cap=LEAD_CAP * max(1, costs[k]))
             place, outcome = race(options.runner.run, options.singular,
                                   [runs[p] for p in order_k], timeout=options.timeout,
                                   keep_dir=options.keep_dir, stop=cancel,

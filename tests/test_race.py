@@ -149,3 +149,10 @@ def test_more_batches_than_cores_start_with_a_probe_then_the_costliest(monkeypat
     first = {k: min(t for step, t in started.items() if step.startswith(f"0{k}-"))
              for k in (1, 3, 4)}
     assert first[1] < first[4] and first[3] < first[4]
+
+
+def test_the_leaders_cap_can_be_raised():
+    # the local stage passes LEAD_CAP times the orbit's field degree
+    from mmode.formulations import LEAD_CAP, race_order
+    assert race_order(2, [(0, 600.0)], cap=2 * LEAD_CAP) == ([0, 1], 2 * LEAD_CAP)
+    assert race_order(2, [(1, 3.0)], cap=2 * LEAD_CAP) == ([1, 0], 6.0)
