@@ -20,18 +20,19 @@ a number field that need the delta-adic basis are left to the next stage
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from .context import Context, Stopped, as_values
 from .errors import MmodeError, ResourceLimit, SingularFailed, SingularTimeout
-from .facts import (Decomposition, Generators, LocalResults, Orbit, PointLocal, Points,
-                    frozen_map)
-from .formulations import formulations, race, race_order
+from .facts import (Decomposition, Generators, LocalResults, OperationImages, Orbit,
+                    PointLocal, Points, frozen_map)
+from .formulations import LEAD_CAP, formulations, race, race_order
 from .intersections import read_pair, route_note
 from .points import poly_in_a
 from .polynomials import to_singular
 from .results import Component, TangentCone
 from .singular import RunResult, cpu_count
+from .symmetry import carried_note, carried_orbits, carry_values
 
 BATCH_POINTS = 4  # beyond this many orbits per core, each orbit runs on its own
 
@@ -41,6 +42,8 @@ class _Found:
     """The stage's own output while it is built (orbit index -> PointLocal)."""
 
     at: dict = field(default_factory=dict)
+    # orbit index -> (its results as printed, the formulation): carried by a sign change
+    printed: dict = field(default_factory=dict)
     real_motions: set = field(default_factory=set)
     not_computed: list = field(default_factory=list)
 
@@ -97,11 +100,14 @@ def local_formulations(ctx: Context, dec: Decomposition, gens: Generators | None
 
 
 def analyse_points(ctx: Context, dec: Decomposition, points: Points,
-                   gens: Generators | None = None) -> LocalResults:
+                   gens: Generators | None = None,
+                   images: OperationImages | None = None) -> LocalResults:
     """At each orbit (once for all its conjugates): modes through it, multiplicities,
     tangent cone and its components, intersection multiplicities of pairs of modes.
     A part's second section runs only where its first section's values are not
-    already the least possible (see least_values)."""
+    already the least possible (see least_values).  Of two isolated orbits a sign
+    change q -> -q swaps (``images``, the rotations stage's), the second's facts are
+    carried from the first's (symmetry.py), not computed again."""
     orbits = points.orbits
     if not orbits:
         return LocalResults()
@@ -109,7 +115,8 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
     contexts = [point_context(ctx, orbit, ctx.options.multiplicity) for orbit in orbits]
     forms = local_formulations(ctx, dec, gens)
     found = _Found()
-    first = [k for k, o in enumerate(orbits) if not o.check]
+    carried = carried_orbits(dec, points, images, ctx.mechanism.variables)
+    first = [k for k, o in enumerate(orbits) if not o.check and k not in carried]
     least: dict[int, int] = {}
     try:
         failure = _run_points(ctx, dec, orbits, pairs, contexts, forms, first, found)
@@ -127,6 +134,7 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
         failure = e
         found.not_computed.append("the local analysis at the points not read before "
                                   f"step {e.step} failed")
+    _carry_all(ctx, dec, orbits, pairs, carried, found)
     result = LocalResults(at=frozen_map(found.at), least=frozen_map(least),
                           real_motions=frozenset(found.real_motions),
                           not_computed=tuple(found.not_computed))
@@ -141,6 +149,37 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
                     + ", ".join(dict.fromkeys(deferred)),))
         raise Stopped(failure, result)
     return result
+
+
+def _carry_all(ctx: Context, dec: Decomposition, orbits, pairs, carried: dict,
+               found: _Found) -> None:
+    """The carried orbits' facts, from their sources' (listed as not computed where
+    the source was not)."""
+    for k, change in sorted(carried.items()):
+        if change.source not in found.at:
+            _not_computed_at(orbits, [k], found)
+            continue
+        v, form = found.printed[change.source]
+        extra = ("a",)
+        carried = carry_values(v, change, lambda text: ctx.parse(text, extra),
+                               lambda polys: ",".join(to_singular(p, ctx.names + list(extra))
+                                                      for p in polys))
+        facts = read_local(ctx, dec, orbits[k],
+                           as_values(carried, f"{getattr(v, 'step', '')} (carried)"),
+                           pairs, form)
+        note = "; " + carried_note([p.id for p in orbits[change.source].points], change)
+        for im in facts.intersections:
+            if im.method != "deferred":  # the confirm stage's mark: computed there, at k
+                im.method += note
+        found.at[k] = replace(facts, carried_from=change)
+        _add_real_motions(orbits[k], facts, found)
+
+
+def _add_real_motions(orbit: Orbit, facts: PointLocal, found: _Found) -> None:
+    """A real point where a mode is smooth: a real motion."""
+    if any(p.real for p in orbit.points):
+        found.real_motions |= {m for m in facts.modes
+                               if facts.mode_multiplicities[str(m)] == 1}
 
 
 def mode_pairs(dec: Decomposition) -> list[tuple[int, int]]:
@@ -182,7 +221,9 @@ def _run_points(ctx: Context, dec: Decomposition, orbits, pairs, contexts: list[
     failure = None
     retry: list[list[int]] = []
     script = _script_maker(ctx, dec, pairs)
-    for batch, values, error, form in run_point_batches(ctx, script, contexts, batches, forms):
+    degrees = [o.degree for o in orbits]
+    for batch, values, error, form in run_point_batches(ctx, script, contexts, batches, forms,
+                                                        degrees):
         failure = failure or error
         unfinished = _read_batch(ctx, dec, orbits, pairs, batch, values, form, found)
         if isinstance(error, ResourceLimit) and len(unfinished) > 1:
@@ -191,19 +232,21 @@ def _run_points(ctx: Context, dec: Decomposition, orbits, pairs, contexts: list[
             retry += [[k] for k in unfinished[1:]]
             unfinished = unfinished[:1]
         _not_computed_at(orbits, unfinished, found)
-    for batch, values, error, form in run_point_batches(ctx, script, contexts, retry, forms):
+    for batch, values, error, form in run_point_batches(ctx, script, contexts, retry, forms,
+                                                        degrees):
         _not_computed_at(orbits, _read_batch(ctx, dec, orbits, pairs, batch, values, form,
                                              found), found)
     return failure
 
 
 def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[list[int]],
-                      forms: list[dict] | None = None):
+                      forms: list[dict] | None = None, degrees: list[int] | None = None):
     """Run each batch of points (indices into the orbits) in a Singular process of its
     own, concurrently, each raced by the other formulations (race: at once on cores to
     spare, else once it has had a slice of time); yield (batch, values printed, the
     error or None, the formulation that printed them) in order.  ``script(step,
-    points)`` renders the script for those points' contexts."""
+    points)`` renders the script for those points' contexts; ``degrees``: each orbit's
+    field degree (the order the batches start in, see below)."""
     forms = forms or [None]
     jobs = []
     for b, batch in enumerate(batches, start=1):
@@ -221,42 +264,88 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
         return
 
     outcomes: list = [None] * len(jobs)
+    finished = [threading.Event() for _ in jobs]
     # Cores to spare (fewer batches than cores) race formulations from the start.
     together = max(1, cpu_count() // len(jobs))
+    # More batches than cores, with formulations to race: the first batch of the least
+    # field degree runs alone first, its formulations at once on every core (a probe);
+    # the others wait for it, then lead with its winner (race_order).  Before, one
+    # batch per core raced every formulation, four or six processes on two cores: on
+    # the unit-quaternion Tsai the first two orbits took 14 s each where Lazard's
+    # method alone takes 4 s.
+    costs = [max((degrees[k] for k in batch), default=1) if degrees else 1
+             for batch, _ in jobs]
+    probing = len(jobs) > cpu_count() and len(forms) > 1
+    probe = min(range(len(jobs)), key=lambda k: (costs[k], k))
+    # Then the costliest first (the field degree, the index's order among equals), so
+    # that the cheap ones fill the cores at the end rather than one long orbit running
+    # alone; the labels keep the orbits' order.
+    order = sorted(range(len(jobs)), key=lambda k: (-costs[k], k))
+    if probing:
+        order = [probe] + [k for k in order if k != probe]
+    queue = list(order)
+    lock = threading.Lock()
+    probed = threading.Event()
     # Set when the caller is done or gone (Ctrl-C, an error): the runs still going are
     # killed, not left running on their own.
     cancel = threading.Event()
-    # At most one batch per core at a time (there can be more batches than cores).
-    cores = threading.BoundedSemaphore(cpu_count())
     options = ctx.options
-    wins: list[tuple[int, float]] = []  # each race's winner so far: (place, seconds)
+    # each race's winner so far: (place, seconds, the batch's cost); a race's slices
+    # come from the winners at batches of its cost where there are some (over Q(sqrt 3)
+    # the Tsai's orbits take 10-15 s, over Q 4-8 s)
+    wins: list[tuple[int, float, int]] = []
 
     def run(k, runs):
         try:
-            with cores:
-                if cancel.is_set():  # the caller is gone: it reads no outcome
-                    return
-                order, slice_seconds = race_order(len(runs), list(wins))
-                place, outcome = race(options.runner.run, options.singular,
-                                      [runs[p] for p in order], timeout=options.timeout,
-                                      keep_dir=options.keep_dir, stop=cancel,
-                                      together=together, slice_seconds=slice_seconds)
-                if isinstance(outcome, RunResult):
-                    wins.append((order[place], outcome.seconds))
-                outcomes[k] = (order[place], outcome, place)
+            if cancel.is_set():  # the caller is gone: it reads no outcome
+                return
+            alike = [(p, t) for p, t, c in list(wins) if c == costs[k]]
+            # over Q(a) of degree d the same steps cost more (the Tsai's orbits over
+            # Q(sqrt 3): 10-15 s in Lazard's method, over Q 4-8 s): the leader's cap
+            # is d times LEAD_CAP, where a racer joining at 10 s only took a core
+            order_k, slice_seconds = race_order(
+                len(runs), alike or [(p, t) for p, t, _ in list(wins)],
+                cap=LEAD_CAP * max(1, costs[k]))
+            place, outcome = race(options.runner.run, options.singular,
+                                  [runs[p] for p in order_k], timeout=options.timeout,
+                                  keep_dir=options.keep_dir, stop=cancel,
+                                  together=cpu_count() if probing and k == probe
+                                  else together, slice_seconds=slice_seconds)
+            if isinstance(outcome, RunResult):
+                wins.append((order_k[place], outcome.seconds, costs[k]))
+            outcomes[k] = (order_k[place], outcome, place)
         except BaseException as e:  # noqa: BLE001 - handed to the caller below
             outcomes[k] = (0, e, 0)
+        finally:
+            finished[k].set()
+            if k == probe:
+                probed.set()
+
+    def worker(first: bool):
+        # At most one batch per core at a time (there can be more batches than cores).
+        if probing and not first:
+            while not probed.wait(0.05):
+                if cancel.is_set():
+                    return
+        while not cancel.is_set():
+            with lock:
+                if not queue:
+                    return
+                k = queue.pop(0)
+            run(k, jobs[k][1])
 
     # Plain threads (concurrent.futures would cost ~10 ms of imports on every run).
-    threads = [threading.Thread(target=run, args=(k, runs), daemon=True)
-               for k, (_, runs) in enumerate(jobs)]
+    threads = [threading.Thread(target=worker, args=(w == 0,), daemon=True)
+               for w in range(min(cpu_count(), len(jobs)))]
     started = []
     try:
         for t in threads:
             t.start()
             started.append(t)
         for k, (batch, _) in enumerate(jobs):
-            threads[k].join()
+            while not finished[k].wait(0.1):
+                if not any(t.is_alive() for t in started) and not finished[k].is_set():
+                    raise RuntimeError("the point runs' workers ended early")
             place, outcome, tried_before = outcomes[k]
             form = (dict(forms[place], place=place, tried_before=tried_before)
                     if forms[place] else None)
@@ -320,10 +409,8 @@ def _read_batch(ctx, dec, orbits, pairs, batch: list[int], values, form,
         if v.get("point.done") == "1":
             facts = read_local(ctx, dec, orbits[k], v, pairs, form)
             found.at[k] = facts
-            # a real point where a mode is smooth: a real motion
-            if any(p.real for p in orbits[k].points):
-                found.real_motions |= {m for m in facts.modes
-                                       if facts.mode_multiplicities[str(m)] == 1}
+            found.printed[k] = (v, form)
+            _add_real_motions(orbits[k], facts, found)
         else:
             unfinished.append(k)
     return unfinished
