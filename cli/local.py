@@ -75,8 +75,8 @@ def few_generators(ctx: Context, dec: Decomposition, points: Points) -> Generato
                                 for k in range(1, len(dec.modes) + 1)))
     except SingularTimeout as e:
         if e.whole_run:  # no time left for the points either: each of them listed
-            found = _Found(not_computed=["the few generators of the radical and the modes, "
-                                         "for the local steps"])
+            ctx.log.stopped(e)  # (the generators are a speed-up, not a result: not listed)
+            found = _Found()
             _not_computed_at(points.orbits, range(len(points.orbits)), found)
             raise Stopped(e, None, tuple(found.not_computed)) from e
         ctx.log.stopped(e)

@@ -258,7 +258,7 @@ def test_the_whole_run_limit_in_the_few_generators_lists_every_point():
     ids = [p.id for p in report.singular_points]
     assert ids and len(listed) == len({line for line in listed})
     assert all(any(i in line for line in listed) for i in ids)
-    assert "the few generators of the radical and the modes, for the local steps" in \
-        report.not_computed
+    assert len(report.not_computed) == len(listed)  # the generators: a speed-up, unlisted
+    assert any(step.endswith("-local-generators") for step in report.timings["runs"])
     assert not any(im.value is not None for p in report.singular_points
                    for im in p.intersection_multiplicities)
