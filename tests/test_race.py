@@ -1,4 +1,4 @@
-"""The race of formulations (local.race) on stand-in runs: no Singular, only the
+"""The race of formulations (formulations.race) on stand-in runs: no Singular, only the
 scheduling: who starts when, who wins, what a time limit or a failure leaves."""
 
 import threading
@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from mmode import formulations, local
+from mmode import formulations, local, point_runs
 from mmode.errors import SingularFailed, SingularOutOfMemory, SingularTimeout
 from mmode.singular import Cancelled, RunResult
 
@@ -37,7 +37,7 @@ def _race(behaviour, together=1, timeout=10.0):
     started = {}
     stop = threading.Event()
     try:
-        result = local.race(_runner(behaviour, started), None,
+        result = formulations.race(_runner(behaviour, started), None,
                             [(step, lambda: "") for step in behaviour],
                             timeout=timeout, keep_dir=None, stop=stop, together=together)
     finally:
@@ -89,7 +89,7 @@ def test_a_first_run_that_hits_the_limit_at_once_starts_no_other():
         started.append(step)
         raise SingularTimeout(step, timeout, {})
     started = []
-    k, error = local.race(run, None, [("a", str), ("b", str)], timeout=10, keep_dir=None,
+    k, error = formulations.race(run, None, [("a", str), ("b", str)], timeout=10, keep_dir=None,
                           stop=threading.Event())
     assert k == 0 and isinstance(error, SingularTimeout) and started == ["a"]
 
@@ -125,6 +125,7 @@ def test_more_batches_than_cores_start_with_a_probe_then_the_costliest(monkeypat
     from mmode.singular import Runner, Singular
     from mmode.spec import load_spec
     monkeypatch.setattr(local, "cpu_count", lambda: 2)
+    monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
     t0 = time.monotonic()
     started, ended = {}, {}
 

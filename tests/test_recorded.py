@@ -132,7 +132,7 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
     import re
     import threading
 
-    from mmode import local
+    from mmode import local, point_runs
     from mmode.singular.dialect import parse_output
 
     folder = DYAD / "recorded"
@@ -142,6 +142,7 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
     # first batch's winner waits until the second has started its race, so neither
     # race's order is led by the other's winner (that would be "tried first").
     monkeypatch.setattr(local, "cpu_count", lambda: 2)
+    monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
     second_started = threading.Event()
     batches = sorted({local_step.match(p.stem).group() for p in folder.glob("*.out")
                       if local_step.match(p.stem)})
