@@ -205,3 +205,22 @@ def test_the_text_report_says_the_facts_were_carried():
     source = point["carried_from"]["points"][0]
     assert (f"Local facts carried from {source} by the sign change (c, s) -> -(c, s)"
             in text)
+
+
+def test_a_quadratic_with_a_linear_term_is_carried_through_a_to_minus_1_minus_a():
+    # Hand: m(a) = a^2 + a - 1 (roots (-1 +- sqrt 5)/2), q(a) = (a, 1); sigma negates
+    # the first coordinate: sigma(q(a)) = (-a, 1).  The target written q'(a) = (1 + a, 1)
+    # is that orbit (1 + b for b = (-1 -+ sqrt 5)/2 is (1 -+ sqrt 5)/2 = -a): q'(phi(a))
+    # = sigma(q(a)) for phi(a) = -1 - a, the conjugate (not a, and not 1 - a: m1 = 1).
+    m = (Fraction(-1), Fraction(1), Fraction(1))
+    source = Orbit(prime=(), sources=(), minpoly=m,
+                   coordinates=((Fraction(0), Fraction(1)), (Fraction(1),)))
+    target = Orbit(prime=(), sources=(), minpoly=m,
+                   coordinates=((Fraction(1), Fraction(1)), (Fraction(1),)))
+    assert symmetry.exact_image(source, target, (0,)) == (Fraction(-1), Fraction(-1))
+    # A cone generator v1 + a*v2 at q: sigma gives -v1 + a*v2, then a -> -1 - a:
+    # -v1 - v2 - a*v2, with a positive rational leading coefficient v1 + (a + 1)*v2.
+    change = symmetry.SignChange(0, 1, (0,), ("x",), ((1, 1),), (Fraction(-1), Fraction(-1)))
+    carried = symmetry.carry_values({"cone.gens": "v1+(a)*v2"}, change, _parse, _emit)
+    assert _parse(carried["cone.gens"]) == [_poly("v1 + a*v2 + v2")]
+
