@@ -224,3 +224,24 @@ def test_a_quadratic_with_a_linear_term_is_carried_through_a_to_minus_1_minus_a(
     carried = symmetry.carry_values({"cone.gens": "v1+(a)*v2"}, change, _parse, _emit)
     assert _parse(carried["cone.gens"]) == [_poly("v1 + a*v2 + v2")]
 
+
+
+@pytest.mark.singular
+def test_pairs_left_to_the_modular_route_at_a_carried_point_are_not_said_carried():
+    # --multiplicity modular defers every pair (the delta-adic route modulo primes),
+    # so the confirm stage computes them at each point, the carried one too: its report
+    # may say its multiplicity and tangent cone were carried, not its pairs.
+    from mmode.results import Report
+    from mmode.terminal_report import TerminalFormatter
+    data = analyze_json(SPEC, multiplicity="modular")
+    (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
+    ims = point["intersection_multiplicities"]
+    # by hand (the spec's description): i = 1, 1 and 3 at each point
+    assert sorted(im["value"] for im in ims) == [1, 1, 3]
+    assert not any("carried from" in im["method"] for im in ims)
+    text = TerminalFormatter(width=None).format(Report.from_json(data))
+    (line,) = [t for t in text.splitlines() if t.startswith("Local facts carried")]
+    assert line.endswith("(not computed again, except the intersection multiplicities of "
+                         "V1-V2, V1-V3, V2-V3: left to the modular route, computed at these "
+                         "points)")
+    assert sorted(map(tuple, point["carried_from"]["not_carried"])) == [(1, 2), (1, 3), (2, 3)]
