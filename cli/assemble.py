@@ -164,6 +164,9 @@ def singular_points(ctx: Context, outs: Outputs) -> list[SingularPoint]:
                         "orbit": change.source + 1,
                         "points": [q.id for q in points.orbits[change.source].points],
                         "negated": list(change.group)}
+                    if facts.deferred:  # the confirm stage computes them at this point:
+                        # not carried, and the report must not say they were
+                        point.carried_from["not_carried"] = [list(x) for x in facts.deferred]
             out.append(point)
     return out
 

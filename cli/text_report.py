@@ -194,10 +194,15 @@ class _TextFormatter(Formatter):
                                "hold at each conjugate point")
                 if p.carried_from:
                     group = ", ".join(p.carried_from["negated"])
+                    # pairs left to the modular route are computed here, not carried
+                    left = ", ".join(f"V{i}-V{j}" for i, j in
+                                     p.carried_from.get("not_carried") or ())
+                    again = (f"not computed again, except the intersection multiplicities "
+                             f"of {left}: left to the modular route, computed at these "
+                             "points" if left else "not computed again")
                     out.append(f"Local facts carried from {', '.join(p.carried_from['points'])} "
                                f"by the sign change ({group}) -> -({group}), which maps "
-                               "those points onto these and permutes the modes (not "
-                               "computed again)")
+                               f"those points onto these and permutes the modes ({again})")
                 if p.tangent_cone:
                     tc = p.tangent_cone
                     out.append("Tangent cone (coordinates centred at the point): "
