@@ -5,6 +5,7 @@ Expected values are derived by hand: in the golden spec's description
 printed results below, by applying the sign change to each polynomial by hand.
 """
 
+import re
 from fractions import Fraction
 
 import pytest
@@ -245,3 +246,29 @@ def test_pairs_left_to_the_modular_route_at_a_carried_point_are_not_said_carried
                          "V1-V2, V1-V3, V2-V3: left to the modular route, computed at these "
                          "points)")
     assert sorted(map(tuple, point["carried_from"]["not_carried"])) == [(1, 2), (1, 3), (2, 3)]
+
+
+def test_a_source_stopped_by_the_time_limit_leaves_its_image_not_computed():
+    # The half-turn case replayed, its one point run (q1's, the source) out of time:
+    # q2's facts have nothing to be carried from, so q2 is listed as not computed, with
+    # no local facts and no carried_from (not a silent hole, not q1's values).
+    from mmode.errors import SingularTimeout
+    from mmode.singular import Replay, Runner, Singular
+    folder = ROOT / "tests" / "golden" / CASE / "recorded"
+    replay = Replay.of_recording(folder)
+
+    def run(singular, script, *, step, **kw):
+        if re.search(r"-point\d", step):  # the local runs (not 03-points)
+            raise SingularTimeout(step, 1.0, {})
+        return replay.run(singular, script, step=step, **kw)
+
+    options = analysis.Options(Singular("replay"), runner=Runner(run, replay.first))
+    report = analysis.analyze(load_spec(SPEC), options).to_json()
+    assert report["status"] == "timeout"
+    points = {p["id"]: p for p in report["singular_points"]}
+    assert set(points) == {"q1", "q2"}
+    for p in points.values():
+        assert p["multiplicity"] is None and not p["intersection_multiplicities"]
+        assert "carried_from" not in p
+        assert any(line.startswith("the local analysis") and line.endswith(f"at {p['id']}")
+                   for line in report["not_computed"])
