@@ -272,3 +272,20 @@ def test_a_source_stopped_by_the_time_limit_leaves_its_image_not_computed():
         assert "carried_from" not in p
         assert any(line.startswith("the local analysis") and line.endswith(f"at {p['id']}")
                    for line in report["not_computed"])
+
+
+def test_the_html_report_says_the_facts_were_carried():
+    # The HTML report shows no method text where a carried point has no pairs (a point
+    # of one mode): the point's own section must say its facts were carried.
+    import html as html_module
+    from mmode.html import HtmlFormatter
+    from mmode.results import Report
+    data = _replayed()
+    (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
+    for p in data["singular_points"]:  # the methods' notes left out: the line must stand alone
+        for im in p["intersection_multiplicities"]:
+            im["method"] = im["method"].split("; carried from")[0]
+    page = html_module.unescape(HtmlFormatter().format(Report.from_json(data)))
+    section = page.split(f'id="point-{point["id"]}"')[1].split("<h3")[0]
+    source = point["carried_from"]["points"][0]
+    assert f"Local facts carried from {source} by the sign change (c, s) -> -(c, s)" in section
