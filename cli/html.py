@@ -37,7 +37,7 @@ from .derived import angle_name, joint_angles
 from .escaping import printable
 from .report import Formatter
 from .results import Report
-from .wording import GLOSSARY, _real_lines_words, held_constant, summary
+from .wording import GLOSSARY, _real_lines_words, carried_words, held_constant, summary
 
 SCRIPTS_HINT = ("The JSON report does not keep the Singular scripts: run `mmode analyze "
                 "SPEC --keep-scripts DIR --format html`, or `mmode report RESULT.json "
@@ -149,6 +149,8 @@ class HtmlFormatter(Formatter):
             points.append({
                 "point": point,
                 "angles": ["%.4g°" % a["degrees"] for a in angles] if p.real else [],
+                "carried": carried_words(point["carried_from"]) if point.get("carried_from")
+                else None,
                 "components": [{"component": asdict(c),
                                 "words": _cone_words(c, report.variables, p)} for c in comps]})
         return html_environment().get_template("report.html.j2").render(

@@ -8,8 +8,8 @@ from .escaping import printable
 from .report import Formatter
 from .results import Report
 from .rotations import operation_modes, part_classes, rotation_groups
-from .wording import (GLOSSARY, REAL_NOTES, _real_lines_words, held_constant, plural,
-                      rotations_line, same_pose, summary)
+from .wording import (GLOSSARY, REAL_NOTES, _real_lines_words, carried_words, held_constant,
+                      plural, rotations_line, same_pose, summary)
 
 
 def _verdict(im) -> str:
@@ -193,16 +193,7 @@ class _TextFormatter(Formatter):
                     out.append(f"Field: Q({p.field.generator}), {p.field.minpoly} = 0 ({roots}); the results "
                                "hold at each conjugate point")
                 if p.carried_from:
-                    group = ", ".join(p.carried_from["negated"])
-                    # pairs left to the modular route are computed here, not carried
-                    left = ", ".join(f"V{i}-V{j}" for i, j in
-                                     p.carried_from.get("not_carried") or ())
-                    again = (f"not computed again, except the intersection multiplicities "
-                             f"of {left}: left to the modular route, computed at these "
-                             "points" if left else "not computed again")
-                    out.append(f"Local facts carried from {', '.join(p.carried_from['points'])} "
-                               f"by the sign change ({group}) -> -({group}), which maps "
-                               f"those points onto these and permutes the modes ({again})")
+                    out.append(carried_words(p.carried_from))
                 if p.tangent_cone:
                     tc = p.tangent_cone
                     out.append("Tangent cone (coordinates centred at the point): "

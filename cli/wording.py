@@ -179,6 +179,20 @@ def same_pose(report: Report) -> dict:
     return out
 
 
+def carried_words(carried_from: dict) -> str:
+    """The sentence of a point whose local facts were carried by a sign change (the text
+    and HTML reports): from where, by which sign change, and what was computed here
+    anyway (the pairs left to the modular route)."""
+    group = ", ".join(carried_from["negated"])
+    left = ", ".join(f"V{i}-V{j}" for i, j in carried_from.get("not_carried") or ())
+    again = (f"not computed again, except the intersection multiplicities of {left}: "
+             "left to the modular route, computed at these points" if left
+             else "not computed again")
+    return (f"Local facts carried from {', '.join(carried_from['points'])} by the sign "
+            f"change ({group}) -> -({group}), which maps those points onto these and "
+            f"permutes the modes ({again})")
+
+
 def held_constant(report: Report, mode) -> str:
     """What a mode keeps fixed, in the linkage's terms where it can be read off its
     generators: joint angles (both c and s fixed: locked at that angle) and other
