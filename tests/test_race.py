@@ -157,3 +157,40 @@ def test_the_leaders_cap_can_be_raised():
     from mmode.formulations import LEAD_CAP, race_order
     assert race_order(2, [(0, 600.0)], cap=2 * LEAD_CAP) == ([0, 1], 2 * LEAD_CAP)
     assert race_order(2, [(1, 3.0)], cap=2 * LEAD_CAP) == ([1, 0], 6.0)
+
+
+@pytest.mark.parametrize("failure", ["failed", "timeout"])
+def test_a_probe_that_fails_or_times_out_lets_the_others_run(monkeypatch, failure):
+    """The batches after the probe wait for it: where each of its formulations fails
+    (or its race hits the time limit) they still run, and every batch is yielded, the
+    probe's with its error."""
+    from conftest import ROOT
+    from mmode.context import Context, Options
+    from mmode.singular import Runner, Singular
+    from mmode.spec import load_spec
+    monkeypatch.setattr(local, "cpu_count", lambda: 2)
+    monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
+
+    def run(singular, script, *, step, timeout, keep_dir=None, cancel=None):
+        if step.startswith("01-point1"):  # the probe (degree 1, first)
+            if failure == "failed":
+                raise SingularFailed(step, "garbage")
+            raise SingularTimeout(step, timeout, {})
+        return RunResult(step, {"p1.point.done": "1"}, 0.01)
+
+    spec = ROOT / "tests" / "golden" / "parabola-and-tangent-line" / "spec.yaml"
+    ctx = Context(load_spec(spec), Options(Singular("stand-in"), runner=Runner(run=run)))
+    forms = [{"label": "f0"}, {"label": "f1"}]
+    done = threading.Event()
+    got = []
+
+    def consume():
+        got.extend((batch, type(error).__name__ if error else None) for batch, _, error, _
+                   in local.run_point_batches(ctx, lambda step, points: "", [{}] * 3,
+                                              [[0], [1], [2]], forms, degrees=[1, 2, 2]))
+        done.set()
+
+    threading.Thread(target=consume, daemon=True).start()
+    assert done.wait(10), "the batches after a failed probe never ran"
+    name = "SingularFailed" if failure == "failed" else "SingularTimeout"
+    assert got == [([0], name), ([1], None), ([2], None)]
