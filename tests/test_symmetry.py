@@ -5,6 +5,7 @@ Expected values are derived by hand: in the golden spec's description
 printed results below, by applying the sign change to each polynomial by hand.
 """
 
+import re
 from fractions import Fraction
 
 import pytest
@@ -205,3 +206,86 @@ def test_the_text_report_says_the_facts_were_carried():
     source = point["carried_from"]["points"][0]
     assert (f"Local facts carried from {source} by the sign change (c, s) -> -(c, s)"
             in text)
+
+
+def test_a_quadratic_with_a_linear_term_is_carried_through_a_to_minus_1_minus_a():
+    # Hand: m(a) = a^2 + a - 1 (roots (-1 +- sqrt 5)/2), q(a) = (a, 1); sigma negates
+    # the first coordinate: sigma(q(a)) = (-a, 1).  The target written q'(a) = (1 + a, 1)
+    # is that orbit (1 + b for b = (-1 -+ sqrt 5)/2 is (1 -+ sqrt 5)/2 = -a): q'(phi(a))
+    # = sigma(q(a)) for phi(a) = -1 - a, the conjugate (not a, and not 1 - a: m1 = 1).
+    m = (Fraction(-1), Fraction(1), Fraction(1))
+    source = Orbit(prime=(), sources=(), minpoly=m,
+                   coordinates=((Fraction(0), Fraction(1)), (Fraction(1),)))
+    target = Orbit(prime=(), sources=(), minpoly=m,
+                   coordinates=((Fraction(1), Fraction(1)), (Fraction(1),)))
+    assert symmetry.exact_image(source, target, (0,)) == (Fraction(-1), Fraction(-1))
+    # A cone generator v1 + a*v2 at q: sigma gives -v1 + a*v2, then a -> -1 - a:
+    # -v1 - v2 - a*v2, with a positive rational leading coefficient v1 + (a + 1)*v2.
+    change = symmetry.SignChange(0, 1, (0,), ("x",), ((1, 1),), (Fraction(-1), Fraction(-1)))
+    carried = symmetry.carry_values({"cone.gens": "v1+(a)*v2"}, change, _parse, _emit)
+    assert _parse(carried["cone.gens"]) == [_poly("v1 + a*v2 + v2")]
+
+
+
+@pytest.mark.singular
+def test_pairs_left_to_the_modular_route_at_a_carried_point_are_not_said_carried():
+    # --multiplicity modular defers every pair (the delta-adic route modulo primes),
+    # so the confirm stage computes them at each point, the carried one too: its report
+    # may say its multiplicity and tangent cone were carried, not its pairs.
+    from mmode.results import Report
+    from mmode.terminal_report import TerminalFormatter
+    data = analyze_json(SPEC, multiplicity="modular")
+    (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
+    ims = point["intersection_multiplicities"]
+    # by hand (the spec's description): i = 1, 1 and 3 at each point
+    assert sorted(im["value"] for im in ims) == [1, 1, 3]
+    assert not any("carried from" in im["method"] for im in ims)
+    text = TerminalFormatter(width=None).format(Report.from_json(data))
+    (line,) = [t for t in text.splitlines() if t.startswith("Local facts carried")]
+    assert line.endswith("(not computed again, except the intersection multiplicities of "
+                         "V1-V2, V1-V3, V2-V3: left to the modular route, computed at these "
+                         "points)")
+    assert sorted(map(tuple, point["carried_from"]["not_carried"])) == [(1, 2), (1, 3), (2, 3)]
+
+
+def test_a_source_stopped_by_the_time_limit_leaves_its_image_not_computed():
+    # The half-turn case replayed, its one point run (q1's, the source) out of time:
+    # q2's facts have nothing to be carried from, so q2 is listed as not computed, with
+    # no local facts and no carried_from (not a silent hole, not q1's values).
+    from mmode.errors import SingularTimeout
+    from mmode.singular import Replay, Runner, Singular
+    folder = ROOT / "tests" / "golden" / CASE / "recorded"
+    replay = Replay.of_recording(folder)
+
+    def run(singular, script, *, step, **kw):
+        if re.search(r"-point\d", step):  # the local runs (not 03-points)
+            raise SingularTimeout(step, 1.0, {})
+        return replay.run(singular, script, step=step, **kw)
+
+    options = analysis.Options(Singular("replay"), runner=Runner(run, replay.first))
+    report = analysis.analyze(load_spec(SPEC), options).to_json()
+    assert report["status"] == "timeout"
+    points = {p["id"]: p for p in report["singular_points"]}
+    assert set(points) == {"q1", "q2"}
+    for p in points.values():
+        assert p["multiplicity"] is None and not p["intersection_multiplicities"]
+        assert "carried_from" not in p
+        assert any(line.startswith("the local analysis") and line.endswith(f"at {p['id']}")
+                   for line in report["not_computed"])
+
+
+def test_the_html_report_says_the_facts_were_carried():
+    # The HTML report shows no method text where a carried point has no pairs (a point
+    # of one mode): the point's own section must say its facts were carried.
+    import html as html_module
+    from mmode.html import HtmlFormatter
+    from mmode.results import Report
+    data = _replayed()
+    (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
+    for p in data["singular_points"]:  # the methods' notes left out: the line must stand alone
+        for im in p["intersection_multiplicities"]:
+            im["method"] = im["method"].split("; carried from")[0]
+    page = html_module.unescape(HtmlFormatter().format(Report.from_json(data)))
+    section = page.split(f'id="point-{point["id"]}"')[1].split("<h3")[0]
+    source = point["carried_from"]["points"][0]
+    assert f"Local facts carried from {source} by the sign change (c, s) -> -(c, s)" in section
