@@ -134,7 +134,18 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
         failure = e
         found.not_computed.append("the local analysis at the points not read before "
                                   f"step {e.step} failed")
-    _carry_all(ctx, dec, orbits, pairs, carried, found)
+    uncarried = _carry_all(ctx, dec, orbits, pairs, carried, found)
+    if uncarried:  # printed results in a shape not carried: computed after all
+        if failure:
+            _not_computed_at(orbits, uncarried, found)
+        else:
+            try:
+                failure = _run_points(ctx, dec, orbits, pairs, contexts, forms, uncarried,
+                                      found)
+            except SingularFailed as e:
+                failure = e
+                found.not_computed.append("the local analysis at the points not read "
+                                          f"before step {e.step} failed")
     result = LocalResults(at=frozen_map(found.at), least=frozen_map(least),
                           real_motions=frozenset(found.real_motions),
                           not_computed=tuple(found.not_computed))
@@ -152,27 +163,34 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
 
 
 def _carry_all(ctx: Context, dec: Decomposition, orbits, pairs, carried: dict,
-               found: _Found) -> None:
+               found: _Found) -> list[int]:
     """The carried orbits' facts, from their sources' (listed as not computed where
-    the source was not)."""
+    the source was not); the orbits whose sources' printed results could not be
+    carried (a shape symmetry.py does not read), to be computed instead."""
+    uncarried = []
     for k, change in sorted(carried.items()):
         if change.source not in found.at:
             _not_computed_at(orbits, [k], found)
             continue
         v, form = found.printed[change.source]
         extra = ("a",)
-        carried = carry_values(v, change, lambda text: ctx.parse(text, extra),
-                               lambda polys: ",".join(to_singular(p, ctx.names + list(extra))
-                                                      for p in polys))
-        facts = read_local(ctx, dec, orbits[k],
-                           as_values(carried, f"{getattr(v, 'step', '')} (carried)"),
-                           pairs, form)
+        try:
+            values = carry_values(v, change, lambda text: ctx.parse(text, extra),
+                                  lambda polys: ",".join(
+                                      to_singular(p, ctx.names + list(extra)) for p in polys))
+            facts = read_local(ctx, dec, orbits[k],
+                               as_values(values, f"{getattr(v, 'step', '')} (carried)"),
+                               pairs, form)
+        except (ValueError, SingularFailed):
+            uncarried.append(k)
+            continue
         note = "; " + carried_note([p.id for p in orbits[change.source].points], change)
         for im in facts.intersections:
             if im.method != "deferred":  # the confirm stage's mark: computed there, at k
                 im.method += note
         found.at[k] = replace(facts, carried_from=change)
         _add_real_motions(orbits[k], facts, found)
+    return uncarried
 
 
 def _add_real_motions(orbit: Orbit, facts: PointLocal, found: _Found) -> None:

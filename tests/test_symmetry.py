@@ -289,3 +289,27 @@ def test_the_html_report_says_the_facts_were_carried():
     section = page.split(f'id="point-{point["id"]}"')[1].split("<h3")[0]
     source = point["carried_from"]["points"][0]
     assert f"Local facts carried from {source} by the sign change (c, s) -> -(c, s)" in section
+
+
+@pytest.mark.singular
+def test_printed_results_that_cannot_be_carried_are_computed_instead(monkeypatch):
+    # A source's printed results in a shape symmetry.py does not read (a ValueError, as
+    # for a minimal reduction in another shape) must not end the run as an internal
+    # error, nor leave a hole: the image orbit gets its own local run.  The hand values
+    # of the half-turn case at both points: multiplicity 3, i = 3 for the tangent pair,
+    # 1 for the other two.
+    from mmode import local
+
+    def refuse(*args, **kwargs):
+        raise ValueError("not a linear form in u(k): 'u(1)^2'")
+
+    monkeypatch.setattr(local, "carry_values", refuse)
+    report = analyze_json(SPEC, keep_scripts=None)
+    assert report["status"] == "ok" and not report["not_computed"]
+    points = report["singular_points"]
+    assert len(points) == 2 and not any(p.get("carried_from") for p in points)
+    for p in points:
+        assert p["multiplicity"] == 3
+        assert sorted(im["value"] for im in p["intersection_multiplicities"]) == [1, 1, 3]
+        assert not any("carried" in im["method"] for im in p["intersection_multiplicities"])
+        assert any(f"point{p['orbit']}" in step for step in report["timings"]["runs"])
