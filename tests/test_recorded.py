@@ -59,10 +59,8 @@ def test_a_step_without_a_recording_is_a_failed_step_not_a_crash(tmp_path):
     assert report.modes == [] and report.singular_points == []
 
 
-def test_a_step_failing_midway_keeps_what_the_steps_before_it_found():
-    """A run that fails after the decomposition (here: the points step's recording is
-    garbage) keeps the modes and says which step failed."""
-    case = next(c for c in RECORDED if any(c.glob("recorded/*-points.out")))
+def _with_the_points_step_garbled(case):
+    """The case's analysis replayed, its points step failing (garbage in its output)."""
     replay = Replay.of_recording(case / "recorded")
 
     def garbled(singular, script, *, step, **kw):
@@ -71,7 +69,14 @@ def test_a_step_failing_midway_keeps_what_the_steps_before_it_found():
         return replay.run(singular, script, step=step, **kw)
 
     options = analysis.Options(Singular("replay"), runner=Runner(garbled, replay.first))
-    report = analysis.analyze(load_spec(case / "spec.yaml"), options)
+    return analysis.analyze(load_spec(case / "spec.yaml"), options)
+
+
+def test_a_step_failing_midway_keeps_what_the_steps_before_it_found():
+    """A run that fails after the decomposition (here: the points step's recording is
+    garbage) keeps the modes and says which step failed."""
+    case = next(c for c in RECORDED if any(c.glob("recorded/*-points.out")))
+    report = _with_the_points_step_garbled(case)
     expected = json.loads((case / "recorded" / "report.json").read_text())
     assert report.status == "failed" and "points" in report.message
     assert len(report.modes) == len(expected["modes"]) > 0
@@ -100,15 +105,7 @@ def test_the_points_step_failing_says_none_found_before_the_step_that_failed():
     """The terminal report's line where the points step failed (not a limit): no point
     is shown, and the line says why there is none."""
     case = GOLDEN / "cusp-and-tangent-circle"
-    replay = Replay.of_recording(case / "recorded")
-
-    def garbled(singular, script, *, step, **kw):
-        if step.endswith("-points"):
-            raise SingularFailed(step, "garbage in its output")
-        return replay.run(singular, script, step=step, **kw)
-
-    options = analysis.Options(Singular("replay"), runner=Runner(garbled, replay.first))
-    report = analysis.analyze(load_spec(case / "spec.yaml"), options)
+    report = _with_the_points_step_garbled(case)
     assert report.status == "failed" and report.singular_points == []
     assert report.not_computed  # what the line points to
     lines = terminal_text(report).splitlines()
