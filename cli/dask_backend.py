@@ -120,6 +120,10 @@ def _local_cluster(distributed, jobs: int):
         cluster = distributed.LocalCluster(
             n_workers=jobs, threads_per_worker=1, processes=True, host="127.0.0.1",
             dashboard_address=None, memory_limit=0,  # mmode limits its processes itself
+            # The scheduler's HTTP server starts even without a dashboard, on port 8787
+            # unless told: a second batch on the machine got Dask's "Port 8787 is
+            # already in use" warning on its stderr. Any free port, never shown.
+            scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"},
             silence_logs=logging.CRITICAL, preload=[__name__])
     except Exception as e:  # noqa: BLE001 - Dask's, said in one line
         raise BadOption(f"--cluster local: Dask could not start a cluster here "

@@ -324,3 +324,20 @@ def test_a_scheduler_out_of_reach_is_said_in_one_line(capsys, monkeypatch):
     assert err.startswith("mmode: --scheduler tcp://127.0.0.1:9: cannot reach a Dask "
                           "scheduler there (")
     assert err.endswith(")\n") and err.count("\n") == 1
+
+
+@pytest.mark.singular
+def test_a_second_local_cluster_on_the_machine_says_nothing_of_dask_ports(tmp_path):
+    # Another Dask (or anything) holding 8787, Dask's default HTTP port, made every
+    # `--cluster local` batch print Dask's "Port 8787 is already in use" warning on stderr.
+    import socket
+    with socket.socket() as holder:
+        try:
+            holder.bind(("", 8787))
+        except OSError:
+            pass  # held already: the case itself
+        holder.listen()
+        run = mmode("batch", MECHANISMS / "four-bar-equal-links.yaml", "--cluster", "local",
+                    "--jobs", "1", "--no-cache", "--quiet", "--out", tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert run.stderr == ""
