@@ -13,6 +13,16 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 
+# The library's mechanisms whose analysis takes tens of seconds here. Their tests are
+# slow; and the tests reading one's shared analysis (helpers.analyze_json, cached per
+# process) are one pytest-xdist group, so that one worker computes it, once.
+HEAVY_SPECS = ("tsai-3upu", "tsai-3upu-unit-quaternion", "kong-3rer-15-modes")
+
+
+def heavy_marks(stem: str) -> list:
+    """The marks of a test on the library spec ``stem``: none unless it is heavy."""
+    return [pytest.mark.slow, pytest.mark.xdist_group(stem)] if stem in HEAVY_SPECS else []
+
 
 def pytest_collection_modifyitems(config, items):
     if shutil.which("Singular") or os.environ.get("MMODE_SINGULAR"):

@@ -4,7 +4,7 @@ from computations by hand written into each spec's description."""
 
 import pytest
 
-from conftest import ROOT
+from conftest import HEAVY_SPECS, ROOT, heavy_marks
 from helpers import analyze_json
 from mmode.expectations import compare
 from mmode.spec import load_spec
@@ -24,14 +24,12 @@ DELTA_ADIC_CASES = [c for c in CASES if _case_id(c) in (
     "four-bar-parallelogram", "cone-surface-and-tangent-curve-at-sqrt2")]
 
 
-# Over 10 s here (measured on this 2-core machine): slow, still run in CI.
-SLOW_CASES = {"tsai-3upu", "tsai-3upu-unit-quaternion", "kong-3rer-15-modes"}
-
-
 def _with_marks(path):
-    """Cases that run into their time limit, or take over 10 s, are slow (they still
-    run in CI)."""
-    slow = (load_spec(path).expected or {}).get("time_limit") or _case_id(path) in SLOW_CASES
+    """Cases that run into their time limit, or take over 10 s (HEAVY_SPECS), are slow
+    (they still run in CI)."""
+    if _case_id(path) in HEAVY_SPECS:
+        return pytest.param(path, id=_case_id(path), marks=heavy_marks(_case_id(path)))
+    slow = (load_spec(path).expected or {}).get("time_limit")
     return pytest.param(path, id=_case_id(path), marks=[pytest.mark.slow] if slow else [])
 
 

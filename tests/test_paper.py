@@ -148,6 +148,7 @@ def test_decomposition_routes_agree_on_the_library(spec):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("tsai-3upu")  # the golden case's worker: its analysis, shared
 def test_tsai_3upu_has_the_translational_mode():
     """Walter & Husty: besides the translational mode, four other operation modes.
     The translational mode is the identity rotation with the translation free:

@@ -250,6 +250,7 @@ def _tsai_unit_quaternion(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.singular
+@pytest.mark.xdist_group("tsai-3upu-unit-quaternion")  # the golden case's worker
 def test_tsai_unit_quaternion_has_six_primes_and_five_operation_modes(tmp_path):
     # The chart form's equations with the chart dropped and the rotation declared: the
     # unit constraint added by mmode, they are the library's unit-quaternion spec's

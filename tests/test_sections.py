@@ -9,7 +9,7 @@ from types import SimpleNamespace
 import pytest
 import sympy as sp
 
-from conftest import ROOT
+from conftest import ROOT, heavy_marks
 from helpers import analyze_json
 from mmode import numberfield as nf
 from mmode.assemble import singular_points
@@ -383,8 +383,7 @@ def _small_field_cases():
     for path in sorted((ROOT / "mechanisms").glob("*.yaml")):
         limit = (load_spec(path).expected or {}).get("time_limit")
         # over 10 s here (the Tsai chart: 60 s; Kong's 15 modes: 15 s): slow, run in CI
-        heavy = path.stem in ("tsai-3upu", "tsai-3upu-unit-quaternion", "kong-3rer-15-modes")
-        marks = [pytest.mark.slow] if limit or heavy else []
+        marks = heavy_marks(path.stem) or ([pytest.mark.slow] if limit else [])
         # (the unit-quaternion Tsai's section of part 8 was over a^4 + 2172 a^2 + 5673924
         # while the first separating form was taken; now a^4 - 78 a^2 + 1764)
         cases.append(pytest.param(path, limit, id=path.stem, marks=marks))
