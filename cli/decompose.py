@@ -14,6 +14,11 @@ from .polynomials import Poly
 from .singular import Values
 
 PORTFOLIO = ("minAssChar", "minAssGTZ")  # raced by --decomposition auto (with minAssSplit)
+# The second runner of the race joins only if the first has not finished by then:
+# minAssChar, first, decomposes most small mechanisms in a few hundredths of a second
+# (31 of the 34 golden cases' recorded runs), and a runner started for nothing costs a
+# core that another analysis of a batch, or the next step, could use.
+HEAD_START = 0.25
 
 
 def decompose(ctx: Context) -> Decomposition:
@@ -66,7 +71,8 @@ def _run(ctx: Context) -> tuple[str, Values]:
                    for label, alg in runners.items()}
         label, result = options.runner.first(options.singular, scripts,
                                              timeout=options.timeout,
-                                             keep_dir=options.keep_dir)
+                                             keep_dir=options.keep_dir,
+                                             head_start=HEAD_START)
         return runners[label], ctx.log.record(result)
     if options.algorithm == "minAssSplit" and not split:
         raise SpecError([f"{ctx.mechanism.path}: --decomposition minAssSplit needs variables "

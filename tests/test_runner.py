@@ -337,3 +337,40 @@ def test_a_binary_that_cannot_start_is_not_retried_for_ever(tmp_path):
     alive = filling.is_alive()
     warm.close()
     assert not alive and warm.idle == []
+
+
+def _marked(body: str) -> str:
+    return PRELUDE + 'print("@@MMODE_BEGIN@@");\n' + body + 'print("@@MMODE_OK@@");\nquit;\n'
+
+
+QUICK = _marked('print("@@R who quick");\n')
+BUSY = _marked("int i; for (i = 1; i <= 3000000; i++) { }\n" 'print("@@R who busy");\n')
+BROKEN = _marked("notAProcedure(1);\n")
+
+
+@pytest.mark.singular
+def test_with_a_head_start_a_quick_first_runner_races_alone(tmp_path):
+    # (the decomposition's race: minAssChar first finishes most small mechanisms alone)
+    label, result = run_first(find_singular(), {"a": QUICK, "b": QUICK}, timeout=20,
+                              keep_dir=tmp_path, head_start=5)
+    assert (label, result.values) == ("a", {"who": "quick"})
+    assert sorted(p.name for p in tmp_path.glob("*.sing")) == ["a.sing"]  # b never started
+
+
+@pytest.mark.singular
+def test_after_the_head_start_the_next_runner_joins_and_may_win(tmp_path):
+    start = time.monotonic()
+    label, result = run_first(find_singular(), {"a": BUSY, "b": QUICK}, timeout=60,
+                              keep_dir=tmp_path, head_start=0.2)
+    assert (label, result.values) == ("b", {"who": "quick"})
+    assert time.monotonic() - start >= 0.2
+    assert sorted(p.name for p in tmp_path.glob("*.sing")) == ["a.sing", "b.sing"]
+
+
+@pytest.mark.singular
+def test_a_first_runner_that_fails_lets_the_next_start_without_waiting():
+    start = time.monotonic()
+    label, result = run_first(find_singular(), {"a": BROKEN, "b": QUICK}, timeout=20,
+                              head_start=30)
+    assert (label, result.values) == ("b", {"who": "quick"})
+    assert time.monotonic() - start < 20  # not the 30 s head start

@@ -249,12 +249,20 @@ def _feed(proc: subprocess.Popen, text: str) -> None:
 
 
 def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
-              keep_dir: Path | None = None) -> tuple[str, RunResult]:
+              keep_dir: Path | None = None,
+              head_start: float = 0.0) -> tuple[str, RunResult]:
     """Run scripts concurrently (a portfolio); return the first that succeeds
-    as (label, result) and kill the others.  Fails only if all fail."""
+    as (label, result) and kill the others.  Fails only if all fail.
+
+    With ``head_start`` each script after the first starts only if none has succeeded
+    within that many seconds of the one before (at once when all started have
+    failed); each has the whole ``timeout`` from its own start."""
     cancel = threading.Event()
     outcome: dict[str, object] = {}
     done = threading.Condition()
+
+    def won() -> bool:
+        return any(isinstance(r, RunResult) for r in outcome.values())
 
     def work(label, script):
         try:
@@ -272,11 +280,15 @@ def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
     started = []
     try:
         for t in threads:
+            if started and head_start > 0:
+                with done:
+                    done.wait_for(lambda: won() or len(outcome) == len(started), head_start)
+                    if won():
+                        break
             t.start()
             started.append(t)
         with done:
-            while not any(isinstance(r, RunResult) for r in outcome.values()) \
-                    and len(outcome) < len(scripts):
+            while not won() and len(outcome) < len(started):
                 done.wait()
     finally:  # Ctrl-C too: every runner kills its process group on cancel
         cancel.set()

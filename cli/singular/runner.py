@@ -73,7 +73,7 @@ class Replay:
                             0.0, script, "replay")
 
     def first(self, singular, scripts: dict[str, str], *, timeout: float,
-              keep_dir=None) -> tuple[str, RunResult]:
+              keep_dir=None, head_start: float = 0.0) -> tuple[str, RunResult]:
         errors = []
         for label, script in scripts.items():
             try:
