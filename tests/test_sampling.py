@@ -23,13 +23,20 @@ def analysed(spec: Path, timeout=60, runner=LIVE):
         find_singular(), timeout=timeout, runner=runner, pictures=True))
 
 
+# Over 1 s each here, and of a kind the quick run samples on another spec (curves
+# meeting at points: the paper's two mechanisms): in CI only.
+SAMPLED_IN_CI_ONLY = ("watt-six-bar-double-parallelogram", "slider-crank-two-circles-r4",
+                      "slider-crank-osculating-slot")
+
+
 def with_curves_or_surfaces():
     """The library's specs whose published modes include a curve or a surface."""
     out = []
     for spec in sorted(MECHANISMS.glob("*.yaml")):
         dims = load_spec(spec).expected.get("mode_dimensions", [])
         if any(d in (1, 2) for d in dims):
-            out.append(pytest.param(spec, id=spec.stem))
+            marks = [pytest.mark.slow] if spec.stem in SAMPLED_IN_CI_ONLY else []
+            out.append(pytest.param(spec, id=spec.stem, marks=marks))
     return out
 
 
