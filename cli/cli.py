@@ -47,10 +47,10 @@ def analysis_options(command):
         click.option("--decomposition",
                      type=click.Choice(["auto", "minAssGTZ", "minAssChar", "minAssSplit"]),
                      default="auto", show_default=True,
-                     help="Singular's algorithm for the minimal associated primes; auto runs "
-                          "minAssChar and minAssGTZ side by side (minAssChar and "
-                          "minAssSplit, a split on variables that enter linearly, where "
-                          "there are such) and takes the first answer."),
+                     help="Singular's algorithm for the minimal associated primes; auto races "
+                          "minAssChar and minAssGTZ (minAssChar and minAssSplit, a split "
+                          "on variables that enter linearly, where there are such), the "
+                          "second joining after 0.25 s, and takes the first answer."),
         click.option("--multiplicity", type=click.Choice(["auto", "delta-adic", "modular"]),
                      default="auto", show_default=True,
                      help="How intersection multiplicities are computed: auto takes the "

@@ -16,8 +16,8 @@ from .singular import Values
 PORTFOLIO = ("minAssChar", "minAssGTZ")  # raced by --decomposition auto (with minAssSplit)
 # The second runner of the race joins only if the first has not finished by then:
 # minAssChar, first, decomposes most small mechanisms in a few hundredths of a second
-# (31 of the 34 golden cases' recorded runs), and a runner started for nothing costs a
-# core that another analysis of a batch, or the next step, could use.
+# (31 of the 34 golden cases' recorded races), and a runner started for nothing costs
+# a core that another analysis of a batch, or the next step, could use.
 HEAD_START = 0.25
 
 
@@ -63,8 +63,10 @@ def _run(ctx: Context) -> tuple[str, Values]:
         # linear variables decomposes the Tsai 3-UPU): race them.
         step = ctx.log.next_step("decompose")
         # Two runners for two cores: where the split applies it replaces minAssGTZ,
-        # which did not finish on any such system here (the Tsai 3-UPU).
-        algorithms = ("minAssSplit", "minAssChar") if split else PORTFOLIO
+        # which did not finish on any such system here (the Tsai 3-UPU); minAssChar
+        # still leads (2-3x faster than the split on the small ones and on Kong's
+        # 3-RER; on the Tsai, where only the split finishes, 0.25 s is nothing).
+        algorithms = ("minAssChar", "minAssSplit") if split else PORTFOLIO
         runners = {f"{step}-{alg}": alg for alg in algorithms}
         scripts = {label: ctx.script("decompose.sing.j2", label, algorithm=alg,
                                      sub_algorithm=sub_algorithm(alg), **common)

@@ -68,6 +68,14 @@ def descendants(root):
     return found
 
 
+def own_copy(spec, folder):
+    """The spec at a path of this test's own: computing() finds processes by the spec's
+    path, and another test (on another pytest-xdist worker) may analyse the original."""
+    copy = folder / spec.name
+    shutil.copy(spec, copy)
+    return copy
+
+
 def computing(spec):
     """The `mmode analyze SPEC` process and its Singular processes (they carry
     MMODE_PARENT=<its pid>), once Singular computes; else None."""
@@ -192,12 +200,13 @@ def test_a_spec_whose_worker_is_killed_is_run_again_or_reported(tmp_path, retrie
     (signal.SIGTERM, False, 143, "mmode: terminated by SIGTERM\n"),
     (signal.SIGKILL, False, -9, None),  # no cleanup of mmode's: the workers die with it
 ], ids=["ctrl-c", "sigterm", "sigkill"])
-def test_a_stopped_batch_leaves_no_worker_and_no_singular(sig, group, status, said):
-    proc = start_mmode("batch", SLOW, MECHANISMS / "sarrus.yaml", "--cluster", "local",
+def test_a_stopped_batch_leaves_no_worker_and_no_singular(sig, group, status, said, tmp_path):
+    slow = own_copy(SLOW, tmp_path)
+    proc = start_mmode("batch", slow, MECHANISMS / "sarrus.yaml", "--cluster", "local",
                        "--jobs", "2", "--no-cache", "--timeout", "60", "--quiet",
                        start_new_session=True)
     try:
-        assert wait_for(lambda: computing(SLOW)), "the slow spec's Singular did not start"
+        assert wait_for(lambda: computing(slow)), "the slow spec's Singular did not start"
         left = descendants(proc.pid)  # the workers, the analysis, its Singular processes
         (os.killpg if group else os.kill)(proc.pid, sig)
         out, err = proc.communicate(timeout=60)
@@ -281,10 +290,11 @@ def test_a_running_cluster_gives_the_local_results_and_reports_what_fails(
     assert result["message"].endswith(" on the Dask worker: Not a directory")
 
     # mmode stopped: the workers live on, this batch's analyses do not
-    proc = start_mmode("batch", SLOW, "--scheduler", scheduler, "--no-cache", "--timeout", "60",
+    slow = own_copy(SLOW, tmp_path)
+    proc = start_mmode("batch", slow, "--scheduler", scheduler, "--no-cache", "--timeout", "60",
                        "--quiet")
     try:
-        found = wait_for(lambda: computing(SLOW))
+        found = wait_for(lambda: computing(slow))
         assert found, "the slow spec's Singular did not start"
         proc.send_signal(signal.SIGTERM)
         out, err = proc.communicate(timeout=60)

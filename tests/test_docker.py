@@ -27,7 +27,8 @@ import yaml
 
 from conftest import ROOT
 
-pytestmark = [pytest.mark.slow, pytest.mark.singular]
+# One pytest-xdist worker builds the image (module-scoped fixture) for all three.
+pytestmark = [pytest.mark.slow, pytest.mark.singular, pytest.mark.xdist_group("docker")]
 
 BASE_CACHE = Path(os.environ.get("MMODE_TEST_BASE_CACHE", "/var/cache/mmode-test-base"))
 UID = 10001

@@ -19,8 +19,8 @@ from .process import Cancelled, run_first, run_singular
 class Runner:
     """``run(singular, script, *, step, timeout, keep_dir=None, cancel=None)`` runs one
     script (as :func:`~mmode.singular.process.run_singular`); ``first(singular, scripts,
-    *, timeout, keep_dir=None)`` races several and returns (label, result) of the first
-    to succeed (as :func:`~mmode.singular.process.run_first`)."""
+    *, timeout, keep_dir=None, head_start=0.0)`` races several and returns (label,
+    result) of the first to succeed (as :func:`~mmode.singular.process.run_first`)."""
 
     run: Callable[..., RunResult] = run_singular
     first: Callable[..., tuple[str, RunResult]] = run_first
