@@ -337,6 +337,7 @@ def test_a_scheduler_out_of_reach_is_said_in_one_line(capsys, monkeypatch):
 
 
 @pytest.mark.singular
+@pytest.mark.slow  # a Dask cluster's start, about 2.5 s: with the other cluster tests
 def test_a_second_local_cluster_on_the_machine_says_nothing_of_dask_ports(tmp_path):
     # Another Dask (or anything) holding 8787, Dask's default HTTP port, made every
     # `--cluster local` batch print Dask's "Port 8787 is already in use" warning on stderr.
