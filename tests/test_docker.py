@@ -25,7 +25,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT
+from conftest import HEAVY_SPECS, ROOT
 
 # One pytest-xdist worker builds the image (module-scoped fixture) for all three.
 pytestmark = [pytest.mark.slow, pytest.mark.singular, pytest.mark.xdist_group("docker")]
@@ -293,6 +293,14 @@ def test_analyze_runs_as_the_image_user_on_a_mounted_spec(image):
 
 
 def test_check_passes_on_the_mounted_mechanisms_and_writes_junit(image, tmp_path):
+    # The library but its three heavy mechanisms (about 2.5 min of the container's
+    # time): .ci/run checks the whole library with the same Debian Singular after the
+    # tests, and the golden tests check those three.
+    data = tmp_path / "data"
+    data.mkdir()
+    specs = [p for p in sorted((ROOT / "mechanisms").glob("*.yaml")) if p.stem not in HEAVY_SPECS]
+    for spec in specs:
+        shutil.copy(spec, data / spec.name)
     out = tmp_path / "out"
     out.mkdir()
     os.chown(out, UID, UID)
@@ -300,10 +308,10 @@ def test_check_passes_on_the_mounted_mechanisms_and_writes_junit(image, tmp_path
         exists = run_in(box, "mmode", "check", "--help")
         assert exists.returncode == 0, exists.stderr
         result = run_in(box, "mmode", "check", "/data", "--junit", "/out/junit.xml",
-                        volumes=[(ROOT / "mechanisms", "/data:ro"), (out, "/out")])
+                        volumes=[(data, "/data:ro"), (out, "/out")])
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     junit = out / "junit.xml"
     assert junit.stat().st_uid == UID  # written by the image's user, not root
     cases = list(ET.parse(junit).iter("testcase"))
-    assert len(cases) == len(list((ROOT / "mechanisms").glob("*.yaml")))
+    assert len(cases) == len(specs) == len(list((ROOT / "mechanisms").glob("*.yaml"))) - 3
     assert [c for c in cases if c.find("failure") is not None or c.find("error") is not None] == []
