@@ -77,20 +77,32 @@ def test_a_bad_spec_is_reported_while_the_others_go_on(paper, tmp_path, capsys):
     assert len(report["modes"]) == 3 and report["schema_version"] == 1  # the paper's 3 modes
 
 
-def _orphans():
-    """Singular processes whose mmode is gone, and analyses whose batch is gone."""
-    found = set()
+def _environments() -> dict[int, dict[bytes, bytes]]:
+    """The environment of every live process (a zombie's reads empty)."""
+    found = {}
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
             with open(f"/proc/{pid}/environ", "rb") as f:
-                env = dict(e.split(b"=", 1) for e in f.read().split(b"\0") if b"=" in e)
+                found[int(pid)] = dict(e.split(b"=", 1) for e in f.read().split(b"\0") if b"=" in e)
         except OSError:
             continue
-        for tag in (b"MMODE_PARENT", b"MMODE_BATCH"):
-            parent = env.get(tag)
-            if parent and parent.isdigit() and not os.path.exists(f"/proc/{int(parent)}"):
-                found.add(int(pid))
     return found
+
+
+def _analyses_of(batch: int) -> set[int]:
+    """The live analyses of the batch process ``batch`` (they carry MMODE_BATCH)."""
+    return {pid for pid, env in _environments().items()
+            if env.get(b"MMODE_BATCH") == str(batch).encode()}
+
+
+def _left_behind(batch: int, analyses: set[int]) -> set[int]:
+    """Once the batch is gone: its analyses still alive, and the Singular processes of
+    ``analyses`` (MMODE_PARENT). Only this batch's: another pytest-xdist worker may be
+    killing an mmode of its own meanwhile."""
+    parents = {str(a).encode() for a in analyses}
+    return {pid for pid, env in _environments().items()
+            if env.get(b"MMODE_BATCH") == str(batch).encode()
+            or env.get(b"MMODE_PARENT") in parents}
 
 
 @pytest.mark.singular
@@ -98,7 +110,6 @@ def _orphans():
 def test_a_batch_killed_midway_recomputes_only_what_had_not_finished(paper, tmp_path):
     shutil.copy(FIXTURES / "slow-dense-system.yaml", paper / "z-slow-dense-system.yaml")
     cache = tmp_path / "cache"
-    before = _orphans()
     proc = subprocess.Popen([sys.executable, "-m", "mmode", "batch", str(paper), "--jobs", "1",
                              "--cache-dir", str(cache), "--timeout", "300"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -107,11 +118,13 @@ def test_a_batch_killed_midway_recomputes_only_what_had_not_finished(paper, tmp_
         time.sleep(0.1)
     assert len(list(cache.glob("*/*.json"))) == 2, "the two quick specs did not finish"
     time.sleep(1.0)  # the slow one is computing
+    analyses = _analyses_of(proc.pid)
+    assert analyses, "the slow spec's analysis is not running"
     proc.send_signal(signal.SIGTERM)
     proc.communicate(timeout=30)
     assert proc.returncode == 128 + signal.SIGTERM
     time.sleep(2.0)
-    assert _orphans() - before == set()
+    assert _left_behind(proc.pid, analyses) == set()
 
     r = mmode("batch", paper, "--jobs", "1", "--cache-dir", cache, "--timeout", "2",
               "--format", "json", "--quiet")
