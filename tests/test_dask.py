@@ -110,7 +110,7 @@ def reports(folder):
     found = {}
     for path in sorted(folder.iterdir()):
         report = json.loads(path.read_text())
-        # the times, and which of the two decompositions raced side by side (auto)
+        # the times, and which runner of the decomposition race (auto) won
         # answered first: they differ from run to run on either route
         del report["timings"], report["methods"]["decomposition"]
         found[path.name] = report

@@ -298,6 +298,7 @@ def test_check_passes_on_the_mounted_mechanisms_and_writes_junit(image, tmp_path
     # tests, and the golden tests check those three.
     data = tmp_path / "data"
     data.mkdir()
+    data.chmod(0o755)  # the image's user reads it, whatever the umask
     specs = [p for p in sorted((ROOT / "mechanisms").glob("*.yaml")) if p.stem not in HEAVY_SPECS]
     for spec in specs:
         shutil.copy(spec, data / spec.name)
@@ -313,5 +314,6 @@ def test_check_passes_on_the_mounted_mechanisms_and_writes_junit(image, tmp_path
     junit = out / "junit.xml"
     assert junit.stat().st_uid == UID  # written by the image's user, not root
     cases = list(ET.parse(junit).iter("testcase"))
-    assert len(cases) == len(specs) == len(list((ROOT / "mechanisms").glob("*.yaml"))) - 3
+    assert len(cases) == len(specs) == \
+        len(list((ROOT / "mechanisms").glob("*.yaml"))) - len(HEAVY_SPECS)
     assert [c for c in cases if c.find("failure") is not None or c.find("error") is not None] == []
