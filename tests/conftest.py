@@ -19,9 +19,12 @@ FIXTURES = Path(__file__).resolve().parent / "fixtures"
 HEAVY_SPECS = ("tsai-3upu", "tsai-3upu-unit-quaternion", "kong-3rer-15-modes")
 
 
-def heavy_marks(stem: str) -> list:
-    """The marks of a test on the library spec ``stem``: none unless it is heavy."""
-    return [pytest.mark.slow, pytest.mark.xdist_group(stem)] if stem in HEAVY_SPECS else []
+def heavy_marks(stem: str, slow: bool = False) -> list:
+    """The marks of a test on the spec ``stem``: slow and its group if it is heavy,
+    else slow if ``slow`` (e.g. a case that runs into its time limit), else none."""
+    if stem in HEAVY_SPECS:
+        return [pytest.mark.slow, pytest.mark.xdist_group(stem)]
+    return [pytest.mark.slow] if slow else []
 
 
 def pytest_collection_modifyitems(config, items):

@@ -4,7 +4,7 @@ from computations by hand written into each spec's description."""
 
 import pytest
 
-from conftest import HEAVY_SPECS, ROOT, heavy_marks
+from conftest import ROOT, heavy_marks
 from helpers import analyze_json
 from mmode.expectations import compare
 from mmode.spec import load_spec
@@ -27,10 +27,8 @@ DELTA_ADIC_CASES = [c for c in CASES if _case_id(c) in (
 def _with_marks(path):
     """Cases that run into their time limit, or take over 10 s (HEAVY_SPECS), are slow
     (they still run in CI)."""
-    if _case_id(path) in HEAVY_SPECS:
-        return pytest.param(path, id=_case_id(path), marks=heavy_marks(_case_id(path)))
-    slow = (load_spec(path).expected or {}).get("time_limit")
-    return pytest.param(path, id=_case_id(path), marks=[pytest.mark.slow] if slow else [])
+    limit = (load_spec(path).expected or {}).get("time_limit")
+    return pytest.param(path, id=_case_id(path), marks=heavy_marks(_case_id(path), bool(limit)))
 
 
 @pytest.mark.singular

@@ -383,7 +383,7 @@ def _small_field_cases():
     for path in sorted((ROOT / "mechanisms").glob("*.yaml")):
         limit = (load_spec(path).expected or {}).get("time_limit")
         # over 10 s here (the Tsai chart: 60 s; Kong's 15 modes: 15 s): slow, run in CI
-        marks = heavy_marks(path.stem) or ([pytest.mark.slow] if limit else [])
+        marks = heavy_marks(path.stem, bool(limit))
         # (the unit-quaternion Tsai's section of part 8 was over a^4 + 2172 a^2 + 5673924
         # while the first separating form was taken; now a^4 - 78 a^2 + 1764)
         cases.append(pytest.param(path, limit, id=path.stem, marks=marks))
