@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 from mmode.cli import run_analyze
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
 BEGIN, END = "<!-- library-table -->", "<!-- /library-table -->"

@@ -30,15 +30,15 @@ import sys
 import time
 from pathlib import Path
 
-from mmode import local
-from mmode.analysis import Options, analyze
-from mmode.context import Context, Stopped
-from mmode.decompose import decompose
+from mmode.stages import local
+from mmode.pipeline.analysis import Options, analyze
+from mmode.stages.context import Context, Stopped
+from mmode.stages.decompose import decompose
 from mmode.errors import SingularTimeout
-from mmode.points import find_points, poly_in_a
-from mmode.polynomials import to_singular
+from mmode.stages.points import find_points, poly_in_a
+from mmode.algebra.polynomials import to_singular
 from mmode.singular import find_singular, run_singular
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
 STAGES = ("decomposition", "singular_locus", "intersections", "points", "tangent_cones",

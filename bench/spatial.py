@@ -32,9 +32,9 @@ import time
 from pathlib import Path
 
 from mmode.errors import SingularTimeout, SpecError
-from mmode.polynomials import to_singular
+from mmode.algebra.polynomials import to_singular
 from mmode.singular import PRELUDE, find_singular, run_singular
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
 SPATIAL = ("three-rps", "kong-3rer-15-modes", "kong-3rer", "tsai-3upu",

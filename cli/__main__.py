@@ -1,3 +1,3 @@
-from .entry import main
+from mmode.entry import main
 
 main()

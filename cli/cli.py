@@ -1,4 +1,4 @@
-"""The command line: a thin click layer over the functions of mmode.commands,
+"""The command line: a thin click layer over the functions of mmode.commands.run,
 which tests call directly (errors become messages there, at the boundary)."""
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ from pathlib import Path
 
 import click
 
-from . import __version__
-from .commands import (at_the_boundary, run_analyze, run_batch_command, run_report,
+from mmode.version import __version__
+from mmode.commands.run import (at_the_boundary, run_analyze, run_batch_command, run_report,
                        run_sweep_command)
 
 __all__ = ["at_the_boundary", "cli", "main", "run_analyze", "run_batch_command",
@@ -251,7 +251,7 @@ def sweep(spec, plot_file, specs_dir, jobs, cache_dir, no_cache, output_format, 
 @cli.command()
 def schema():
     """Print the JSON Schema of mechanism specs."""
-    from .spec import schema_json
+    from mmode.spec.reader import schema_json
     click.echo(schema_json(), nl=False)
 
 

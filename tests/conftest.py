@@ -54,7 +54,8 @@ def singular_only_where_marked(request, monkeypatch):
     if not real:
         return
     real = os.path.realpath(real)
-    from mmode import processes, singular
+    from mmode.singular import children as processes
+    from mmode import singular
 
     def refuse():
         pytest.fail("this test runs a script on the real Singular: mark it "

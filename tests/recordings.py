@@ -46,7 +46,7 @@ def normalised_text(text: str) -> str:
 
 
 def terminal_text(report) -> str:
-    from mmode.report import OutputFormat
+    from mmode.report.formats import OutputFormat
     out = io.StringIO()
     out.write(OutputFormat("terminal").formatter(out, wide=True).format(report))
     return out.getvalue()
@@ -77,10 +77,10 @@ def _sticky_runner(previous: set[str]):
 
 
 def record(case: Path, fresh: bool = False) -> None:
-    from mmode import analysis
+    from mmode.pipeline import analysis
     from mmode.singular import LIVE, find_singular
     from mmode.singular.runner import script_digest
-    from mmode.spec import load_spec
+    from mmode.spec.reader import load_spec
     spec = case / "spec.yaml"
     folder = case / "recorded"
     previous = folder / "report.json"

@@ -12,7 +12,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from conftest import FIXTURES, ROOT
-from mmode.batch import BatchOptions, SpecResult, cache_key, exit_status, find_specs
+from mmode.batch.run import BatchOptions, SpecResult, cache_key, exit_status, find_specs
 from mmode.cli import run_batch_command
 
 SLIDER_CRANK = ROOT / "mechanisms" / "slider-crank-two-circles.yaml"
@@ -175,7 +175,7 @@ def test_no_spec_in_the_folder_is_bad_input(tmp_path, capsys):
 
 
 def test_only_complete_reports_are_cached():
-    from mmode.batch import complete
+    from mmode.batch.run import complete
     ok = {"status": "ok", "message": None, "not_computed": [], "singular_points": [
         {"intersection_multiplicities": [{"modular_primes": [31991, 31873], "confirmed": True}]}]}
     assert complete(ok)

@@ -16,8 +16,8 @@ from conftest import FIXTURES, ROOT
 
 distributed = pytest.importorskip("distributed")
 
-from mmode import dask_backend  # noqa: E402
-from mmode.cli import run_batch_command  # noqa: E402
+from mmode.batch import dask as dask_backend  # noqa: E402
+from mmode.cli import run_batch_command  # noqa: E402  # noqa: E402
 
 MECHANISMS = ROOT / "mechanisms"
 PAPER = ("four-bar-equal-links.yaml", "slider-crank-two-circles.yaml")

@@ -10,7 +10,7 @@ from conftest import ROOT
 
 from mmode.cli import at_the_boundary
 from mmode.errors import SingularFailed
-from mmode.render import render_script
+from mmode.singular.render import render_script
 from mmode.singular import PRELUDE, MissingResult, Singular, command, values_of
 from mmode.singular.dialect import parse_output
 
@@ -81,7 +81,7 @@ def test_every_script_begins_with_the_one_prelude_and_says_how_to_rerun_it():
 @pytest.mark.parametrize("stop", ["interrupt", "terminate"])
 def test_a_signal_wrapped_by_python_while_a_class_is_made_still_ends_as_that_signal(stop,
                                                                                    capsys):
-    from mmode import processes
+    from mmode.singular import children as processes
 
     class Descriptor:
         def __set_name__(self, owner, name):
@@ -114,14 +114,14 @@ def _points_context(**change):
 ], ids=["misspelt", "none", "not-text", "not-a-list"])
 def test_a_template_context_not_as_declared_fails_before_singular(change, message):
     """The contexts are declared (template_contexts.py) and checked when rendering."""
-    from mmode.template_contexts import check_context
+    from mmode.singular.template_contexts import check_context
     with pytest.raises(TypeError) as e:
         check_context("points.sing.j2", _points_context(**change))
     assert str(e.value) == message
 
 
 def test_a_missing_key_and_the_optional_ones():
-    from mmode.template_contexts import check_context
+    from mmode.singular.template_contexts import check_context
     context = _points_context()
     check_context("points.sing.j2", context)  # the optional keys may be left out
     check_context("points.sing.j2", dict(context, small_forms=None, modes=[["v1"]]))
@@ -136,7 +136,7 @@ def test_a_missing_key_and_the_optional_ones():
 
 
 def test_every_script_template_has_a_declared_context():
-    from mmode.template_contexts import CONTEXTS
-    folder = ROOT / "templates"
+    from mmode.singular.template_contexts import CONTEXTS
+    folder = ROOT / "templates" / "singular"
     scripts = {p.name for p in folder.glob("*.sing.j2") if not p.name.startswith("_")}
     assert scripts == set(CONTEXTS)

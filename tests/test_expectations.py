@@ -4,8 +4,8 @@ import pytest
 import sympy
 
 from conftest import ROOT
-from mmode.expectations import CoordinateError, Mismatch, compare, coordinate_value
-from mmode.spec import load_spec
+from mmode.batch.expectations import CoordinateError, Mismatch, compare, coordinate_value
+from mmode.spec.reader import load_spec
 
 SPECS = sorted(list((ROOT / "mechanisms").glob("*.yaml")) +
                list((ROOT / "tests" / "golden").glob("*/spec.yaml")))

@@ -10,12 +10,13 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from mmode import analysis, figures  # noqa: E402
-from mmode.drawing import angle_names, mechanism_json  # noqa: E402
-from mmode.errors import BadOption, SpecError  # noqa: E402
-from mmode.polynomials import ExprError  # noqa: E402
-from mmode.singular import find_singular  # noqa: E402
-from mmode.spec import load_spec, parse_spec_text  # noqa: E402
+from mmode.pipeline import analysis
+from mmode.report import figures  # noqa: E402
+from mmode.spec.drawing import angle_names, mechanism_json  # noqa: E402  # noqa: E402
+from mmode.errors import BadOption, SpecError  # noqa: E402  # noqa: E402
+from mmode.algebra.polynomials import ExprError  # noqa: E402  # noqa: E402
+from mmode.singular import find_singular  # noqa: E402  # noqa: E402
+from mmode.spec.reader import load_spec, parse_spec_text  # noqa: E402  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 FOUR_BAR_SPEC = ROOT / "mechanisms" / "four-bar-equal-links.yaml"

@@ -24,7 +24,7 @@ from hypothesis import HealthCheck, Phase, given, settings, strategies as st
 import fuzzgen
 from mmode.cli import run_analyze
 from mmode.errors import SpecError
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 TIMEOUT = 2.0  # --timeout: each Singular run
 READ_BOUND = 5.0  # reading and parsing one spec

@@ -6,8 +6,8 @@ import pytest
 
 from conftest import ROOT, heavy_marks
 from helpers import analyze_json
-from mmode.expectations import compare
-from mmode.spec import load_spec
+from mmode.batch.expectations import compare
+from mmode.spec.reader import load_spec
 
 CASES = sorted(list((ROOT / "mechanisms").glob("*.yaml")) +
                list((ROOT / "tests" / "golden").glob("*/spec.yaml")))

@@ -2,7 +2,7 @@
 
 from fractions import Fraction
 
-from mmode.intersections import _hilbert_samuel, _hilbert_samuel_from_series
+from mmode.stages.intersections import _hilbert_samuel, _hilbert_samuel_from_series
 
 
 def test_huneke_ooishi_form():

@@ -20,13 +20,13 @@ import pytest
 
 from conftest import FIXTURES
 from mmode.cli import run_report
-from mmode.html import HtmlFormatter, html_environment
-from mmode.results import Report
+from mmode.report.html import HtmlFormatter, html_environment
+from mmode.model.report import Report
 
 REPORTS = FIXTURES / "reports"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 try:
-    import mmode.figures  # noqa: F401  (another module, drawn in the report where present)
+    import mmode.report.figures  # noqa: F401  (another module, drawn in the report where present)
     HAVE_FIGURES = True
 except ImportError:
     HAVE_FIGURES = False
@@ -278,10 +278,10 @@ SVG = '<svg xmlns="http://www.w3.org/2000/svg" width="40" height="30"><rect widt
 
 @pytest.fixture
 def fake_figures(monkeypatch):
-    """A stand-in for mmode.figures with its contract: each function takes the report's
+    """A stand-in for mmode.report.figures with its contract: each function takes the report's
     JSON dict and returns SVG text (linkage_figures: a list of (label, svg))."""
     import types
-    module = types.ModuleType("mmode.figures")
+    module = types.ModuleType("mmode.report.figures")
     seen = []
 
     def mode_figure(data):
@@ -298,7 +298,7 @@ def fake_figures(monkeypatch):
         return [folder / "modes.svg"]
 
     module.write_plots = write_plots
-    monkeypatch.setitem(sys.modules, "mmode.figures", module)
+    monkeypatch.setitem(sys.modules, "mmode.report.figures", module)
     return module, seen
 
 

@@ -5,8 +5,8 @@ import pytest
 from conftest import FIXTURES
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_BAD_INPUT, SpecError
-from mmode.polynomials import parse_polynomial
-from mmode.spec import load_spec, parse_spec_text
+from mmode.algebra.polynomials import parse_polynomial
+from mmode.spec.reader import load_spec, parse_spec_text
 
 FOUR_BAR = """
 name: 4-bar

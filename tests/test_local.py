@@ -9,12 +9,14 @@ import pytest
 
 from conftest import ROOT
 from helpers import analyze_json
-from mmode import analysis, formulations, local
-from mmode.context import Context
-from mmode.facts import Decomposition
-from mmode.polynomials import Poly
+from mmode.pipeline import analysis
+from mmode.stages import formulations
+from mmode.stages import local
+from mmode.stages.context import Context
+from mmode.stages.records import Decomposition
+from mmode.algebra.polynomials import Poly
 from mmode.singular import find_singular
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 pytestmark = pytest.mark.singular
 

@@ -4,7 +4,7 @@ from fractions import Fraction as F
 
 import pytest
 
-from mmode import numberfield as nf
+from mmode.algebra import numberfield as nf
 
 
 @pytest.mark.parametrize("poly, count", [

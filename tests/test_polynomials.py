@@ -3,7 +3,7 @@ from fractions import Fraction
 
 import pytest
 
-from mmode.polynomials import (MAX_OUTPUT_CHARS, Budget, ExprError, format_poly, fraction_text,
+from mmode.algebra.polynomials import (MAX_OUTPUT_CHARS, Budget, ExprError, format_poly, fraction_text,
                                parse_ideal, parse_polynomial, to_singular)
 
 V = ["x", "y"]

@@ -6,7 +6,9 @@ import time
 
 import pytest
 
-from mmode import formulations, local, point_runs
+from mmode.stages import formulations
+from mmode.stages import local
+from mmode.stages import point_runs
 from mmode.errors import SingularFailed, SingularOutOfMemory, SingularTimeout
 from mmode.singular import Cancelled, RunResult
 
@@ -107,7 +109,7 @@ def test_when_every_run_runs_out_of_memory_the_one_that_printed_most_is_kept():
 
 
 def test_the_formulation_that_won_most_leads_and_the_others_join_within_a_bound():
-    from mmode.formulations import LEAD_CAP, SLICE_SECONDS, race_order
+    from mmode.stages.formulations import LEAD_CAP, SLICE_SECONDS, race_order
     assert race_order(3, []) == ([0, 1, 2], None)  # nothing learnt: the listed order
     # formulation 2 won twice (1 s and 3 s), 0 once: 2 leads, the others after 2 x 3 s
     assert race_order(3, [(2, 1.0), (0, 0.1), (2, 3.0)]) == ([2, 0, 1], 6.0)
@@ -121,9 +123,9 @@ def test_more_batches_than_cores_start_with_a_probe_then_the_costliest(monkeypat
     starts before it ends); then the orbits over Q(a) of degree 2 start before the
     rational one left; the results come back in the orbits' order."""
     from conftest import ROOT
-    from mmode.context import Context, Options
+    from mmode.stages.context import Context, Options
     from mmode.singular import Runner, Singular
-    from mmode.spec import load_spec
+    from mmode.spec.reader import load_spec
     monkeypatch.setattr(local, "cpu_count", lambda: 2)
     monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
     t0 = time.monotonic()
@@ -154,7 +156,7 @@ def test_more_batches_than_cores_start_with_a_probe_then_the_costliest(monkeypat
 
 def test_the_leaders_cap_can_be_raised():
     # the local stage passes LEAD_CAP times the orbit's field degree
-    from mmode.formulations import LEAD_CAP, race_order
+    from mmode.stages.formulations import LEAD_CAP, race_order
     assert race_order(2, [(0, 600.0)], cap=2 * LEAD_CAP) == ([0, 1], 2 * LEAD_CAP)
     assert race_order(2, [(1, 3.0)], cap=2 * LEAD_CAP) == ([1, 0], 6.0)
 
@@ -165,9 +167,9 @@ def test_a_probe_that_fails_or_times_out_lets_the_others_run(monkeypatch, failur
     (or its race hits the time limit) they still run, and every batch is yielded, the
     probe's with its error."""
     from conftest import ROOT
-    from mmode.context import Context, Options
+    from mmode.stages.context import Context, Options
     from mmode.singular import Runner, Singular
-    from mmode.spec import load_spec
+    from mmode.spec.reader import load_spec
     monkeypatch.setattr(local, "cpu_count", lambda: 2)
     monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
 
@@ -205,9 +207,10 @@ def test_minasschar_leads_the_decomposition_race_and_the_other_waits(spec, secon
     # 34 golden cases' recorded races), also where the split applies, where it is 2-3x
     # faster than the split (the slider-crank, Kong's 3-RER).
     from pathlib import Path
-    from mmode import analysis, decompose
+    from mmode.pipeline import analysis
+    from mmode.stages import decompose
     from mmode.singular import Runner, Singular
-    from mmode.spec import load_spec
+    from mmode.spec.reader import load_spec
     asked = []
 
     def first(singular, scripts, *, timeout, keep_dir=None, head_start=0.0):

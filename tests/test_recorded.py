@@ -10,11 +10,11 @@ import pytest
 
 from recordings import GOLDEN, normalised, normalised_text, terminal_text
 
-from mmode import analysis
+from mmode.pipeline import analysis
 from mmode.errors import SingularFailed
-from mmode.report import Report
+from mmode.report.formats import Report
 from mmode.singular import Replay, Runner, Singular
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 RECORDED = sorted(p.parent.parent for p in GOLDEN.glob("*/recorded/report.json"))
 
@@ -129,7 +129,8 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
     import re
     import threading
 
-    from mmode import local, point_runs
+    from mmode.stages import local
+    from mmode.stages import point_runs
     from mmode.singular.dialect import parse_output
 
     folder = DYAD / "recorded"
@@ -193,7 +194,7 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
     (1, 2, " (raced against 2 formulations tried before it, it finished first)"),
 ])
 def test_the_route_note_says_where_the_winner_stood_in_the_race(place, before, ending):
-    from mmode.intersections import route_note
+    from mmode.stages.intersections import route_note
     form = {"route": "R", "place": place, "tried_before": before}
     assert route_note(form) == "; local steps from R" + ending
     assert route_note(None) == route_note({}) == ""

@@ -14,8 +14,8 @@ import pytest
 
 from conftest import FIXTURES, ROOT
 from mmode.cli import run_analyze
-from mmode.polynomials import to_singular
-from mmode.spec import load_spec
+from mmode.algebra.polynomials import to_singular
+from mmode.spec.reader import load_spec
 
 SLOW = FIXTURES / "slow-dense-system.yaml"
 HUNGRY = FIXTURES / "memory-hungry-system.yaml"
@@ -144,7 +144,7 @@ def test_a_step_that_fails_midway_writes_what_finished_and_exits_3(capsys, monke
     """The pipeline's report of a failed step (status failed, the modes found before
     it) is written, its message is one line on stderr, and the exit status is 3."""
     import json
-    from mmode import analysis
+    from mmode.pipeline import analysis
     from mmode.singular import Replay, Runner
     case = ROOT / "tests" / "golden" / "parabola-and-tangent-line"
     replay = Replay.of_recording(case / "recorded")
@@ -242,7 +242,7 @@ def test_the_real_root_counts_stay_inside_the_time_limit():
 
 @pytest.mark.singular
 def test_a_long_stage_says_it_is_still_running(monkeypatch, capsys):
-    from mmode import analysis
+    from mmode.pipeline import analysis
     monkeypatch.setattr(analysis, "HEARTBEAT_SECONDS", 0.5)
     status = run_analyze(SLOW, output_format="json", timeout=1.6, progress=True)
     assert status == 4
@@ -325,7 +325,7 @@ def test_ctrl_c_at_any_moment_exits_130_with_one_line():
 def test_a_certificate_cut_off_says_so(monkeypatch):
     import io
     import json
-    from mmode import real
+    from mmode.stages import real
     monkeypatch.setattr(real, "REAL_POINTS_SECONDS", 0.001)
     out = io.StringIO()
     status = run_analyze(FIXTURES / "four-bar-with-a-ground-pivot-far-away.yaml",
@@ -341,7 +341,7 @@ def test_a_certificate_cut_off_says_so(monkeypatch):
 def test_the_cpu_limit_holds_where_the_memory_limit_cannot_be_set():
     # under `ulimit -v` (CI runners, clusters) the address-space limit is refused; the
     # CPU-time backstop must still be set
-    code = ("import subprocess; from mmode import processes; "
+    code = ("import subprocess; from mmode.singular import children as processes; "
             "p = processes.start(['sleep', '30'], memory_limit=1 << 40, cpu_seconds=5, "
             "stdout=subprocess.DEVNULL); "
             "print(open(f'/proc/{p.pid}/limits').read()); processes.kill_all()")

@@ -9,11 +9,11 @@ import pytest
 
 from conftest import ROOT
 from mmode.cli import run_analyze
-from mmode.escaping import markdown_text, printable
-from mmode.markdown_report import MarkdownFormatter
-from mmode.report import JsonFormatter
-from mmode.terminal_report import TerminalFormatter
-from mmode.results import Report
+from mmode.report.escaping import markdown_text, printable
+from mmode.report.markdown import MarkdownFormatter
+from mmode.report.formats import JsonFormatter
+from mmode.report.terminal import TerminalFormatter
+from mmode.model.report import Report
 
 # An OSC window title, a screen clear, a right-to-left override, a one-byte C1 CSI, DEL
 # and a newline that would split the heading.
@@ -204,9 +204,9 @@ import sys  # noqa: E402
 from dataclasses import replace  # noqa: E402
 
 from conftest import FIXTURES  # noqa: E402
-from mmode.cli import run_report  # noqa: E402
-from mmode.errors import BadOption  # noqa: E402
-from mmode.results import SingularSetPart, real_lines  # noqa: E402
+from mmode.cli import run_report  # noqa: E402  # noqa: E402
+from mmode.errors import BadOption  # noqa: E402  # noqa: E402
+from mmode.model.report import SingularSetPart, real_lines  # noqa: E402  # noqa: E402
 
 REPORTS = FIXTURES / "reports"
 RECORDED = sorted(p.stem for p in REPORTS.glob("*.json"))
@@ -255,7 +255,7 @@ def test_numeric_values_are_numbers_beside_the_strings():
                                          ("1e-05+2e+03i", [1e-05, 2000.0]),
                                          ("inf", [None, 0.0])])
 def test_numeric_value(text, value):
-    from mmode.results import numeric_value
+    from mmode.model.report import numeric_value
     assert numeric_value(text) == value
 
 
@@ -416,7 +416,7 @@ def test_a_report_of_another_kind_is_bad_input():
 
 
 def test_the_schema_has_an_id_and_the_readme_shows_the_modeline():
-    from mmode.spec import SPEC_SCHEMA
+    from mmode.spec.reader import SPEC_SCHEMA
     schema = json.loads((ROOT / "mechanisms/spec.schema.json").read_text())
     assert schema["$id"] == SPEC_SCHEMA["$id"] == "urn:mmode:spec-schema:1"
     readme = (ROOT / "README.md").read_text()
@@ -448,7 +448,7 @@ def test_the_summary_of_modes_meeting_along_surfaces():
     report.modes[2].dimension = 3
     report.singular_set = [SingularSetPart(["x"], 2, ["modes 1 and 3 meet"])]
     report.singular_points = report.singular_points[:1]
-    from mmode.wording import summary
+    from mmode.report.wording import summary
     text = "\n".join(summary(report))
     assert "3 operation modes, of 3 (V3) and 1 (V1, V2) DOF" in text
     assert ("V1 and V3 meet along the 2-dimensional part S1 of the singular set (the DOF "
@@ -492,7 +492,7 @@ def test_nan_and_deep_nesting_are_no_report(tmp_path):
 
 
 def test_meetings_at_complex_points_are_no_real_transitions():
-    from mmode.results import transition_graph
+    from mmode.model.report import transition_graph
     report = recorded("slider-crank-two-circles")
     for point in report.singular_points:
         point.real = False  # as if the circles touched at complex points only
@@ -534,8 +534,8 @@ def _golden(case: str) -> Report:
 def test_the_words_for_a_cone_components_real_lines(form, degree, words):
     from types import SimpleNamespace
 
-    from mmode.results import Component, Field
-    from mmode.wording import _real_lines_words
+    from mmode.model.report import Component, Field
+    from mmode.report.wording import _real_lines_words
     component = Component(["z - x - y", form], 1, 1, False, degree)
     point = SimpleNamespace(real=True, field=Field(1, None, None, None))
     assert _real_lines_words(component, ["x", "y", "z"], point) == words
@@ -544,8 +544,8 @@ def test_the_words_for_a_cone_components_real_lines(form, degree, words):
 def test_the_words_for_a_linear_space_and_an_undecided_component():
     from types import SimpleNamespace
 
-    from mmode.results import Component, Field
-    from mmode.wording import _real_lines_words
+    from mmode.model.report import Component, Field
+    from mmode.report.wording import _real_lines_words
     real = SimpleNamespace(real=True, field=Field(1, None, None, None))
     conjugate = SimpleNamespace(real=False, field=Field(2, "a^2 + 1", "i", "1i"))
     plane = Component(["z"], 2, 1, False, 1)  # the plane z = 0: one linear space
@@ -561,7 +561,7 @@ def test_the_words_for_a_linear_space_and_an_undecided_component():
 
 
 def test_no_two_modes_meet_as_far_as_computed():
-    from mmode.wording import summary
+    from mmode.report.wording import summary
     report = _golden("unit-quaternion-two-poles")  # two modes that never meet
     assert "No two modes meet." in summary(report)
     report.not_computed = ["the local analysis (modes, tangent cone, multiplicities) at q1"]
@@ -569,7 +569,7 @@ def test_no_two_modes_meet_as_far_as_computed():
 
 
 def test_a_unit_constraint_of_the_spec_is_said_to_be_one():
-    from mmode.wording import rotations_line
+    from mmode.report.wording import rotations_line
     report = _golden("unit-quaternion-two-poles")
     assert rotations_line(report) == (
         "Rotations (q and -q are the same pose): (q0, q1, q2, q3), unit constraint "

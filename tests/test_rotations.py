@@ -15,15 +15,16 @@ import yaml
 
 from conftest import ROOT
 from helpers import analyze_json
-from mmode import analysis, rotations
+from mmode.pipeline import analysis
+from mmode.stages import rotations
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_BAD_INPUT, SpecError
-from mmode.expectations import compare
-from mmode.markdown_report import MarkdownFormatter
-from mmode.terminal_report import TerminalFormatter
-from mmode.results import Report
+from mmode.batch.expectations import compare
+from mmode.report.markdown import MarkdownFormatter
+from mmode.report.terminal import TerminalFormatter
+from mmode.model.report import Report
 from mmode.singular import find_singular
-from mmode.spec import load_spec, parse_spec_text
+from mmode.spec.reader import load_spec, parse_spec_text
 
 GOLDEN = ROOT / "tests" / "golden"
 POLES = GOLDEN / "unit-quaternion-two-poles" / "spec.yaml"
@@ -300,7 +301,7 @@ def test_operation_modes_not_computed_are_said_so():
 
 @pytest.mark.singular
 def test_the_html_report_has_the_operation_modes():
-    from mmode.html import HtmlFormatter
+    from mmode.report.html import HtmlFormatter
     page = HtmlFormatter().format(Report.from_json(analyze_json(CIRCLES)))
     assert '<h3 id="operation-modes">Operation modes (q and -q are the same pose)</h3>' in page
     rows = page.split('<table class="operation-modes">')[1].split("</table>")[0]

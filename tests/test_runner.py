@@ -180,7 +180,7 @@ def test_a_warm_start_gives_what_a_cold_start_gives_and_names_the_kept_line(tmp_
 
 
 def test_every_script_starts_with_the_prelude_a_warm_start_has_read():
-    from mmode.render import render_script
+    from mmode.singular.render import render_script
     script = render_script("points.sing.j2", step="s", mmode_version="0", names=["v1"],
                            primes=[], sections=[], mode_sections=[], candidates=["v1"])
     assert script.startswith(PRELUDE)
@@ -236,8 +236,8 @@ def test_a_batch_of_points_that_hits_the_limit_leaves_its_other_points_a_run_eac
     run hangs on point 1 (a stand-in for a hard point: the error path only), point 3,
     never started, gets a run of its own and is analysed; point 1 is marked."""
     import os
-    from mmode import analysis
-    from mmode.spec import load_spec
+    from mmode.pipeline import analysis
+    from mmode.spec.reader import load_spec
     if len(os.sched_getaffinity(0)) < 2:
         pytest.skip("needs two cores for the batch 1+3")
     from mmode.singular import Runner, run_singular
@@ -279,9 +279,9 @@ def test_ctrl_c_during_the_race_leaves_no_process(fake):
 def test_ctrl_c_during_the_point_runs_leaves_no_process(fake, monkeypatch):
     """KeyboardInterrupt while batches of points run: the runs still going are killed
     before mmode gives up (they were left to run on their own)."""
-    from mmode import local
-    from mmode.context import Context, Options
-    from mmode.spec import load_spec
+    from mmode.stages import local
+    from mmode.stages.context import Context, Options
+    from mmode.spec.reader import load_spec
     singular = fake("sleep 52.75")
     ctx = Context(load_spec(SPEC), Options(singular, timeout=30))
     from mmode.singular import cpu_count

@@ -7,11 +7,13 @@ from pathlib import Path
 
 import pytest
 
-from mmode import analysis, numeric, sampling
+from mmode.pipeline import analysis
+from mmode.algebra import numeric
+from mmode.stages import sampling
 from mmode.errors import SingularTimeout
-from mmode.polynomials import Poly, parse_polynomial
+from mmode.algebra.polynomials import Poly, parse_polynomial
 from mmode.singular import LIVE, Runner, find_singular, run_singular
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
 MECHANISMS = ROOT / "mechanisms"

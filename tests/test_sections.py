@@ -11,17 +11,17 @@ import sympy as sp
 
 from conftest import ROOT, heavy_marks
 from helpers import analyze_json
-from mmode import numberfield as nf
-from mmode.assemble import singular_points
+from mmode.algebra import numberfield as nf
+from mmode.pipeline.assemble import singular_points
 from mmode.errors import SingularFailed
-from mmode.expectations import compare_along
-from mmode.facts import Located, LocalResults, Orbit, Outputs, PointLocal, Points
-from mmode.points import candidates as _candidates, section_values
-from mmode.polynomials import to_singular
-from mmode.render import render_script
-from mmode.results import Field, IntersectionMultiplicity
+from mmode.batch.expectations import compare_along
+from mmode.stages.records import Located, LocalResults, Orbit, Outputs, PointLocal, Points
+from mmode.stages.points import candidates as _candidates, section_values
+from mmode.algebra.polynomials import to_singular
+from mmode.singular.render import render_script
+from mmode.model.report import Field, IntersectionMultiplicity
 from mmode.singular import find_singular, run_singular
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 NAMES = ["v1", "v2", "v3"]
 

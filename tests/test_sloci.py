@@ -7,12 +7,12 @@ from types import SimpleNamespace
 import pytest
 
 from conftest import ROOT
-from mmode import context
-from mmode.assemble import build_report
-from mmode.decompose import decompose
-from mmode.facts import Outputs
+from mmode.stages import context
+from mmode.pipeline.assemble import build_report
+from mmode.stages.decompose import decompose
+from mmode.stages.records import Outputs
 from mmode.singular import find_singular
-from mmode.spec import load_spec
+from mmode.spec.reader import load_spec
 
 
 def _decomposed(spec, route, monkeypatch, algorithm="auto"):

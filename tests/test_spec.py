@@ -7,7 +7,7 @@ import pytest
 
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_BAD_INPUT, SpecError
-from mmode.spec import load_spec, parse_spec_text, schema_json
+from mmode.spec.reader import load_spec, parse_spec_text, schema_json
 from conftest import FIXTURES, ROOT
 
 

@@ -8,7 +8,7 @@ import pytest
 from conftest import ROOT
 from mmode.cli import run_sweep_command
 from mmode.errors import SpecError
-from mmode.sweep import grid, load_sweep
+from mmode.batch.sweep import grid, load_sweep
 
 EXAMPLE = ROOT / "mechanisms" / "sweeps" / "four-bar-coupler-length.yaml"
 

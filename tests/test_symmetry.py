@@ -13,11 +13,12 @@ import sympy
 
 from conftest import ROOT
 from helpers import analyze_json
-from mmode import analysis, symmetry
-from mmode.facts import (Decomposition, ModeFacts, OperationImages, Orbit, Part, Points,
+from mmode.pipeline import analysis
+from mmode.stages import symmetry
+from mmode.stages.records import (Decomposition, ModeFacts, OperationImages, Orbit, Part, Points,
                          frozen_map)
-from mmode.polynomials import Poly, parse_ideal
-from mmode.spec import load_spec
+from mmode.algebra.polynomials import Poly, parse_ideal
+from mmode.spec.reader import load_spec
 
 CASE = "half-turn-swapping-two-tangential-points"
 SPEC = ROOT / "tests" / "golden" / CASE / "spec.yaml"
@@ -29,7 +30,7 @@ def _parse(text):
 
 
 def _emit(polys):
-    from mmode.polynomials import to_singular
+    from mmode.algebra.polynomials import to_singular
     return ",".join(to_singular(p, NAMES + ["a"]) for p in polys)
 
 
@@ -198,8 +199,8 @@ def test_the_carried_point_has_the_hand_values():
 
 
 def test_the_text_report_says_the_facts_were_carried():
-    from mmode.results import Report
-    from mmode.terminal_report import TerminalFormatter
+    from mmode.model.report import Report
+    from mmode.report.terminal import TerminalFormatter
     data = _replayed()
     text = TerminalFormatter(width=None).format(Report.from_json(data))
     (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
@@ -232,8 +233,8 @@ def test_pairs_left_to_the_modular_route_at_a_carried_point_are_not_said_carried
     # --multiplicity modular defers every pair (the delta-adic route modulo primes),
     # so the confirm stage computes them at each point, the carried one too: its report
     # may say its multiplicity and tangent cone were carried, not its pairs.
-    from mmode.results import Report
-    from mmode.terminal_report import TerminalFormatter
+    from mmode.model.report import Report
+    from mmode.report.terminal import TerminalFormatter
     data = analyze_json(SPEC, multiplicity="modular")
     (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
     ims = point["intersection_multiplicities"]
@@ -278,8 +279,8 @@ def test_the_html_report_says_the_facts_were_carried():
     # The HTML report shows no method text where a carried point has no pairs (a point
     # of one mode): the point's own section must say its facts were carried.
     import html as html_module
-    from mmode.html import HtmlFormatter
-    from mmode.results import Report
+    from mmode.report.html import HtmlFormatter
+    from mmode.model.report import Report
     data = _replayed()
     (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
     for p in data["singular_points"]:  # the methods' notes left out: the line must stand alone
@@ -298,7 +299,7 @@ def test_printed_results_that_cannot_be_carried_are_computed_instead(monkeypatch
     # error, nor leave a hole: the image orbit gets its own local run.  The hand values
     # of the half-turn case at both points: multiplicity 3, i = 3 for the tangent pair,
     # 1 for the other two.
-    from mmode import local
+    from mmode.stages import local
 
     def refuse(*args, **kwargs):
         raise ValueError("not a linear form in u(k): 'u(1)^2'")

@@ -3,10 +3,10 @@
 its output; :mod:`.runner` is the seam stages run it through (live, or a
 replay of recorded output).  Stages import from here."""
 
-from .dialect import PRELUDE, MissingResult, RunResult, Values, values_of
-from .discovery import Singular, cpu_count, find_singular, version_text
-from .process import Cancelled, WarmStarts, command, run_first, run_singular
-from .runner import LIVE, Replay, Runner
+from mmode.singular.dialect import PRELUDE, MissingResult, RunResult, Values, values_of
+from mmode.singular.discovery import Singular, cpu_count, find_singular, version_text
+from mmode.singular.process import Cancelled, WarmStarts, command, run_first, run_singular
+from mmode.singular.runner import LIVE, Replay, Runner
 
 __all__ = ["LIVE", "PRELUDE", "Cancelled", "Replay", "Runner", "MissingResult", "RunResult", "Singular", "Values",
            "WarmStarts", "command", "cpu_count", "find_singular", "run_first", "run_singular",

@@ -10,8 +10,8 @@ import re
 import signal
 from dataclasses import dataclass
 
-from ..errors import SingularFailed
-from .discovery import version_text
+from mmode.errors import SingularFailed
+from mmode.singular.discovery import version_text
 
 BEGIN = "@@MMODE_BEGIN@@"
 OK = "@@MMODE_OK@@"

@@ -9,10 +9,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from ..errors import SingularNotFound
+from mmode.errors import SingularNotFound
 
 if TYPE_CHECKING:
-    from .process import WarmStarts
+    from mmode.singular.process import WarmStarts
 
 
 @dataclass

@@ -16,10 +16,10 @@ import threading
 import time
 from pathlib import Path
 
-from .. import processes
-from ..errors import ResourceLimit, SingularNotFound, SingularOutOfMemory, SingularTimeout
-from .dialect import PRELUDE, RunResult, parse_output, partial_values
-from .discovery import Singular
+from mmode.singular import children as processes
+from mmode.errors import ResourceLimit, SingularNotFound, SingularOutOfMemory, SingularTimeout
+from mmode.singular.dialect import PRELUDE, RunResult, parse_output, partial_values
+from mmode.singular.discovery import Singular
 
 def command(singular: Singular, script_name: str | None) -> list[str]:
     """The argv of a run (of the script by that name; None: a script on stdin).  A fixed

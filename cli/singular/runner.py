@@ -10,9 +10,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from ..errors import SingularFailed
-from .dialect import RunResult, parse_output
-from .process import Cancelled, run_first, run_singular
+from mmode.errors import SingularFailed
+from mmode.singular.dialect import RunResult, parse_output
+from mmode.singular.process import Cancelled, run_first, run_singular
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,297 @@
+"""Points with coordinates in a number field Q(a), m(a) = 0.
+
+A Galois orbit of singular points is stored once: the minimal polynomial m
+(monic, integral) and the coordinates as polynomials g_i(a).  Each root of m
+gives one geometric point.  Realness is decided exactly (Sturm sequences over
+Q); numeric values come from simultaneous Newton iteration (Aberth).
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+import time
+from fractions import Fraction
+
+from mmode.algebra.polynomials import fraction_text
+
+# Univariate polynomials are coefficient lists, lowest degree first.
+
+
+def _trim(p):
+    p = list(p)
+    while len(p) > 1 and p[-1] == 0:
+        p.pop()
+    return p
+
+
+def _prime_factors(n: int) -> dict[int, int]:
+    out, d = {}, 2
+    while d * d <= n and d < 10**6:
+        while n % d == 0:
+            out[d] = out.get(d, 0) + 1
+            n //= d
+        d += 1
+    if n > 1:
+        out[n] = out.get(n, 0) + 1
+    return out
+
+
+def integral_scaling(minpoly) -> int:
+    """The least D > 0 such that a = D*T has an integral monic minimal polynomial."""
+    p = _trim([Fraction(c) for c in minpoly])
+    d = len(p) - 1
+    p = [c / p[-1] for c in p]
+    need: dict[int, int] = {}
+    for i, c in enumerate(p[:-1]):
+        for prime, e in _prime_factors(c.denominator).items():
+            need[prime] = max(need.get(prime, 0), -(-e // (d - i)))
+    scale = 1
+    for prime, e in need.items():
+        scale *= prime ** e
+    return scale
+
+
+def rescale(minpoly, scale: int):
+    """Monic minimal polynomial of a = scale*T, given that of T."""
+    p = _trim([Fraction(c) for c in minpoly])
+    d = len(p) - 1
+    p = [c / p[-1] for c in p]
+    return [p[i] * scale ** (d - i) for i in range(d + 1)]
+
+
+def evaluate(p, x):
+    total = 0
+    for c in reversed(p):
+        total = total * x + c
+    return total
+
+
+def _derivative(p):
+    return [i * c for i, c in enumerate(p)][1:] or [Fraction(0)]
+
+
+def _integral(p) -> list[int]:
+    """A positive multiple of p with coprime integer coefficients."""
+    p = _trim([Fraction(c) for c in p])
+    lcm = 1
+    for c in p:
+        lcm = lcm * c.denominator // math.gcd(lcm, c.denominator)
+    ints = [int(c * lcm) for c in p]
+    return _primitive(ints)
+
+
+def _primitive(p: list[int]) -> list[int]:
+    g = 0
+    for c in p:
+        g = math.gcd(g, c)
+    return [c // g for c in p] if g > 1 else p
+
+
+def _negated_remainder(a: list[int], b: list[int]) -> list[int]:
+    """A positive multiple of -(a mod b), primitive: the next term of a Sturm sequence.
+    Pseudo-division multiplies a by lc(b) at each step; where lc(b) < 0 an odd number
+    of steps flips the sign, which is undone."""
+    a = list(a)
+    lead, steps = b[-1], 0
+    while len(a) >= len(b) and any(a):
+        if a[-1] == 0:
+            a.pop()
+            continue
+        q, shift = a[-1], len(a) - len(b)
+        a = [c * lead for c in a]
+        for i, c in enumerate(b):
+            a[shift + i] -= q * c
+        a.pop()
+        steps += 1
+    a = _trim(a or [0])
+    sign = -1 if (lead < 0 and steps % 2) else 1
+    return _primitive([-sign * c for c in a])
+
+
+def real_root_count(p, deadline: float | None = None) -> int:
+    """Number of distinct real roots (Sturm's theorem), exact: a primitive remainder
+    sequence over the integers (over Q the coefficients' fractions took 40 s on a
+    degree-30 polynomial; primitive parts keep them small).  Past ``deadline``
+    (time.monotonic()) it raises TimeoutError."""
+    p = _integral(p)
+    if len(p) <= 1:
+        return 0
+    seq = [p, _primitive(_derivative(p))]
+    while len(seq[-1]) > 1:
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutError("the real-root count ran past its time limit")
+        r = _negated_remainder(seq[-2], seq[-1])
+        if len(r) == 1 and r[0] == 0:
+            break
+        seq.append(r)
+
+    def changes(signs):
+        signs = [s for s in signs if s != 0]
+        return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+
+    at_minus = [(-1) ** (len(q) - 1) * (1 if q[-1] > 0 else -1) for q in seq]
+    at_plus = [(1 if q[-1] > 0 else -1) for q in seq]
+    return changes(at_minus) - changes(at_plus)
+
+
+def complex_roots(p, iterations: int = 500, deadline: float | None = None):
+    """All roots of a squarefree polynomial, numerically (Aberth's method)."""
+    p = _trim([Fraction(c) for c in p])
+    # Scaled by the largest coefficient first: a coefficient past 1e308 is no float.
+    biggest = max(abs(c) for c in p) or Fraction(1)
+    coeffs = [complex(float(c / biggest)) for c in p]
+    d = len(coeffs) - 1
+    if d == 1:
+        return [-coeffs[0] / coeffs[1]]
+    lead = coeffs[-1]
+    coeffs = [c / lead for c in coeffs]
+    radius = 1 + max(abs(c) for c in coeffs[:-1])
+    z = [radius * cmath.exp(2j * math.pi * (k + 0.25) / d) for k in range(d)]
+    dp = [i * c for i, c in enumerate(coeffs)][1:]
+    for _ in range(iterations):
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutError("the numeric roots ran past their time limit")
+        biggest = 0.0
+        for k in range(d):
+            pk, dpk = evaluate(coeffs, z[k]), evaluate(dp, z[k])
+            if pk == 0:
+                continue
+            ratio = pk / dpk if dpk else pk
+            repulsion = sum(1 / (z[k] - z[j]) for j in range(d) if j != k)
+            step = ratio / (1 - ratio * repulsion)
+            z[k] -= step
+            biggest = max(biggest, abs(step) / max(1.0, abs(z[k])))
+        if biggest < 1e-15:
+            break
+    return z
+
+
+def roots_with_realness(p, deadline: float | None = None):
+    """Roots as complex numbers, the exactly counted real ones first (imag set to 0);
+    TimeoutError past ``deadline``."""
+    roots = complex_roots(p, deadline=deadline)
+    n_real = real_root_count(p, deadline)
+    roots.sort(key=lambda z: abs(z.imag))
+    real = sorted(z.real for z in roots[:n_real])
+    nonreal = sorted(roots[n_real:], key=lambda z: (z.real, z.imag))
+    return [(z, True) for z in real] + [(z, False) for z in nonreal]
+
+
+def squarefree_part(n: int) -> tuple[int, int]:
+    """n = k^2 * s with s squarefree: returns (k, s); n may be negative."""
+    sign = -1 if n < 0 else 1
+    k, s = 1, 1
+    for prime, e in _prime_factors(abs(n)).items():
+        k *= prime ** (e // 2)
+        s *= prime ** (e % 2)
+    return k, sign * s
+
+
+def quadratic_root_text(minpoly, root_index: int) -> str:
+    """a for a monic integral a^2 + p a + q as radicals: root 0 takes +sqrt, 1 takes -sqrt."""
+    q, p = Fraction(minpoly[0]), Fraction(minpoly[1])
+    disc = p * p - 4 * q
+    k, s = squarefree_part(int(disc * disc.denominator ** 2))
+    coef = Fraction(k, disc.denominator * 2)
+    rational = -p / 2
+    return _radical_text(rational, coef if root_index == 0 else -coef, s)
+
+
+def _radical_text(rational: Fraction, coef: Fraction, s: int) -> str:
+    radical = f"sqrt({s})" if s != -1 else "i"
+    if s < 0 and s != -1:
+        radical = f"i*sqrt({-s})"
+    if s == 1:
+        return _fraction(rational + coef)
+    if coef.denominator != 1:
+        body = f"{radical}/{coef.denominator}"
+    else:
+        body = radical
+    mag = abs(coef.numerator)
+    body = (f"{mag}*" if mag != 1 else "") + body
+    if rational == 0:
+        return ("-" if coef < 0 else "") + body
+    return f"{_fraction(rational)} {'-' if coef < 0 else '+'} {body}"
+
+
+def _fraction(c: Fraction) -> str:
+    return fraction_text(c)  # also past Python's 4,300-digit str() limit
+
+
+def quadratic_value_text(g, minpoly, root_index: int) -> str:
+    """c0 + c1*a (g reduced mod m, as coefficient list) written with radicals."""
+    q, p = Fraction(minpoly[0]), Fraction(minpoly[1])
+    g = list(g) + [Fraction(0)] * (2 - len(g))
+    c0, c1 = Fraction(g[0]), Fraction(g[1])
+    disc = p * p - 4 * q
+    k, s = squarefree_part(int(disc * disc.denominator ** 2))
+    half = Fraction(k, disc.denominator * 2)
+    rational = c0 - c1 * p / 2
+    coef = c1 * half * (1 if root_index == 0 else -1)
+    if coef == 0:
+        return _fraction(rational)
+    return _radical_text(rational, coef, s)
+
+
+def quadratic_root_text_value(minpoly, root_index: int) -> complex:
+    """Numeric value of the root that quadratic_root_text names with ``root_index``."""
+    q, p = float(minpoly[0]), float(minpoly[1])
+    sq = cmath.sqrt(p * p - 4 * q)
+    return (-p + (sq if root_index == 0 else -sq)) / 2
+
+
+def _is_prime(n: int) -> bool:
+    if n < 2:
+        return False
+    k = 2
+    while k * k <= n:
+        if n % k == 0:
+            return False
+        k += 1
+    return True
+
+
+def _mod(c: Fraction, p: int) -> int:
+    return c.numerator * pow(c.denominator, -1, p) % p
+
+
+def _simple_roots_mod(poly: list[int], p: int) -> list[int]:
+    """Roots r of poly mod p with poly'(r) != 0 (they lift to p-adic roots)."""
+    deriv = [k * c % p for k, c in enumerate(poly)][1:]
+
+    def value(q, x):
+        out = 0
+        for c in reversed(q):
+            out = (out * x + c) % p
+        return out
+
+    return [r for r in range(p) if value(poly, r) == 0 and value(deriv, r) != 0]
+
+
+def modular_primes(minpoly, denominators: set[int], count: int = 2,
+                   start: int = 32003) -> list[tuple[int, int]]:
+    """The first primes p <= start (going down) that divide no denominator, where
+    the monic integral minimal polynomial has a simple root r mod p: [(p, r)].
+    For Q (degree 1) r is 0 and unused."""
+    out = []
+    p = start
+    while len(out) < count and p > 100:
+        if _is_prime(p) and not any(d % p == 0 for d in denominators):
+            coeffs = [_mod(Fraction(c), p) for c in minpoly]
+            if len(coeffs) <= 2:  # a = -c0: the root itself, whatever g's degree
+                out.append((p, (-coeffs[0]) % p))
+            else:
+                roots = _simple_roots_mod(coeffs, p)
+                if roots:
+                    out.append((p, roots[0]))
+        p -= 1
+    return out
+
+
+def value_mod(g, root: int, p: int) -> int:
+    """g(a) mod p for a polynomial g in a (coefficients lowest first) at a = root."""
+    out = 0
+    for c in reversed(list(g)):
+        out = (out * root + _mod(Fraction(c), p)) % p
+    return out
