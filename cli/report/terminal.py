@@ -68,7 +68,8 @@ class TerminalFormatter(_TextFormatter):
 
 def _wrap_items(text: str, width: int) -> list[str]:
     """Lines of at most ``width`` characters, broken after the ', ' between items (inside
-    an item that is itself too long, at a space before a sign); never cut."""
+    an item that is itself too long, at a space before a sign); never cut. A term longer
+    than the line goes on a line of its own (the only lines longer than ``width``)."""
     items = text.split(", ")
     lines, line = [], ""
     for k, item in enumerate(items):
@@ -80,10 +81,24 @@ def _wrap_items(text: str, width: int) -> list[str]:
             lines.append(line)
             line = piece
         while len(line) > width:  # one long generator: break before a + or -
-            cut = max(line.rfind(" + ", 0, width), line.rfind(" - ", 0, width))
-            if cut <= 0:
+            cut = _sign_cut(line, width)
+            if cut is None:
                 break
             lines.append(line[:cut])
             line = "  " + line[cut + 1:]
     lines.append(line)
     return lines
+
+
+def _sign_cut(line: str, width: int) -> int | None:
+    """Where to break ``line`` before a ' + ' or ' - ': the last such place that keeps the
+    first part within ``width``, else the first one (a term longer than the line then
+    stands alone). The first part holds at least one character that is not the carried
+    indent, so that the rest is shorter than ``line``: the wrapping always ends."""
+    start = len(line) - len(line.lstrip(" ")) + 1
+    cuts = [line.rfind(sign, start, width) for sign in (" + ", " - ")]
+    cut = max(cuts)
+    if cut < start:
+        cuts = [c for c in (line.find(sign, start) for sign in (" + ", " - ")) if c >= start]
+        cut = min(cuts, default=-1)
+    return cut if cut >= start else None
