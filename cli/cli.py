@@ -3,6 +3,7 @@ which tests call directly (errors become messages there, at the boundary)."""
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -28,15 +29,52 @@ def cli():
     computed exactly with Singular."""
 
 
+# "No limit" is this many seconds (11.6 days) inside: every wait mmode asks of the OS
+# (poll's milliseconds in a C int, setrlimit, Event.wait) takes it, where inf or 1e308
+# overflowed; a longer limit is no limit in practice.
+NO_LIMIT_SECONDS = 1e6
+
+
+class Seconds(click.ParamType):
+    """A time limit: a finite number of seconds, at least 0.1, or inf/none for no limit
+    (``unlimited`` stands for it); anything else (nan, negative, 1e400, text) is bad
+    input. Finite limits beyond NO_LIMIT_SECONDS are no limit as well."""
+
+    name = "SECONDS"
+    NO_LIMIT_WORDS = ("inf", "infinity", "none")
+
+    def __init__(self, unlimited: float | None):
+        self.unlimited = unlimited
+
+    def convert(self, value, param, ctx):
+        if value is None or isinstance(value, (int, float)) and not isinstance(value, bool):
+            seconds = value
+        else:
+            text = str(value).strip()
+            if text.lower() in self.NO_LIMIT_WORDS:
+                return self.unlimited
+            try:
+                seconds = float(text)
+            except ValueError:
+                self.fail(f"{value!r} is not a number of seconds (nor inf or none).", param, ctx)
+        if seconds is None:
+            return None
+        if not math.isfinite(seconds) or seconds < 0.1:
+            self.fail(f"{value!r} is not a finite number of seconds >= 0.1 (nor inf or none).",
+                      param, ctx)
+        return self.unlimited if seconds >= NO_LIMIT_SECONDS else float(seconds)
+
+
 def analysis_options(command):
     """The options every command that analyses takes (analyze, batch, check)."""
     options = [
-        click.option("--timeout", type=click.FloatRange(min=0.1), default=300.0,
-                     show_default=True, help="Time limit in seconds for each Singular run."),
-        click.option("--max-time", type=click.FloatRange(min=0.1), default=None,
-                     help="Time limit in seconds for the whole analysis of a spec (default: "
-                          "none; each run still has --timeout).  What finished is reported, "
-                          "exit status 4."),
+        click.option("--timeout", type=Seconds(unlimited=NO_LIMIT_SECONDS), default=300.0,
+                     show_default=True, help="Time limit in seconds for each Singular run; "
+                                             "inf or none: no limit."),
+        click.option("--max-time", type=Seconds(unlimited=None), default=None,
+                     help="Time limit in seconds for the whole analysis of a spec, or inf or "
+                          "none: no limit (the default; each run still has --timeout).  What "
+                          "finished is reported, exit status 4."),
         click.option("--memory-limit", metavar="SIZE", default=None,
                      help="Address-space limit of each Singular process, e.g. 2G or 512M, "
                           "or 'none' [default: three quarters of the machine's memory, "

@@ -51,3 +51,37 @@ def test_the_terminal_report_of_a_121_digit_coefficient_ends(tmp_path):
     done = mmode("report", report, timeout=20)
     assert done.returncode == 0, done.stderr
     assert [line.strip() for line in done.stdout.splitlines()].count(f"- {HUGE}*y,") == 1
+
+
+# -- 2. time limits are data: a finite positive number, or inf/none --------------------
+
+FOUR_BAR = ROOT / "mechanisms" / "four-bar-equal-links.yaml"
+
+
+@pytest.mark.parametrize("option", ["--timeout", "--max-time"])
+@pytest.mark.parametrize("value, message", [
+    ("nan", "'nan' is not a finite number of seconds >= 0.1 (nor inf or none)."),
+    ("-1", "'-1' is not a finite number of seconds >= 0.1 (nor inf or none)."),
+    ("0", "'0' is not a finite number of seconds >= 0.1 (nor inf or none)."),
+    ("1e400", "'1e400' is not a finite number of seconds >= 0.1 (nor inf or none)."),
+    ("ten", "'ten' is not a number of seconds (nor inf or none)."),
+])
+def test_a_time_limit_that_is_no_number_of_seconds_is_bad_input(option, value, message):
+    done = mmode("analyze", FOUR_BAR, option, value)
+    assert done.returncode == 2
+    assert done.stderr.splitlines()[-1] == f"Error: Invalid value for '{option}': {message}"
+
+
+def test_the_help_says_inf_or_none_means_no_limit():
+    text = " ".join(mmode("analyze", "--help").stdout.split())
+    assert "Time limit in seconds for each Singular run; inf or none: no limit." in text
+    assert "of a spec, or inf or none: no limit" in text
+
+
+@pytest.mark.singular
+@pytest.mark.parametrize("value", ["inf", "Infinity", "none", "1e308"])
+def test_no_time_limit_or_a_huge_one_analyses(value):
+    done = mmode("analyze", FOUR_BAR, "--format", "json", "--timeout", value,
+                 "--max-time", value)
+    assert done.returncode == 0, done.stderr
+    assert len(json.loads(done.stdout)["modes"]) == 3  # the paper's 4-bar: three modes

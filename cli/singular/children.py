@@ -151,7 +151,8 @@ def set_limits(proc: subprocess.Popen, *, memory_limit: int | None,
     # a CI runner): one refused must not cost the other.
     if memory_limit:
         _limit(proc, resource.RLIMIT_AS, memory_limit, memory_limit)
-    if cpu_seconds:
+    # An infinite limit (the Python API's timeout=math.inf) is none: ceil would overflow.
+    if cpu_seconds and math.isfinite(cpu_seconds):
         soft = math.ceil(cpu_seconds) + CPU_SLACK_SECONDS
         _limit(proc, resource.RLIMIT_CPU, soft, soft + 5)
 
