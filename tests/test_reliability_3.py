@@ -85,3 +85,16 @@ def test_no_time_limit_or_a_huge_one_analyses(value):
                  "--max-time", value)
     assert done.returncode == 0, done.stderr
     assert len(json.loads(done.stdout)["modes"]) == 3  # the paper's 4-bar: three modes
+
+
+# -- 3. children get their paths after '--' --------------------------------------------
+
+@pytest.mark.singular
+def test_specs_named_like_options_or_stdin_are_analysed_as_files(tmp_path):
+    names = ["--help.yaml", "--wide", "-"]
+    for name in names:
+        (tmp_path / name).write_text(FOUR_BAR.read_text())
+    done = mmode("batch", "--no-cache", "--format", "json", "-q", "--", *names, cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    rows = {r["spec"]: (r["status"], r["summary"]["modes"]) for r in json.loads(done.stdout)["results"]}
+    assert rows == {name: ("ok", 3) for name in names}

@@ -210,7 +210,7 @@ _STATUS_OF_EXIT = {EXIT_OK: "ok", EXIT_BAD_INPUT: "bad-input", EXIT_SINGULAR: "f
 
 def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None,
                timeout_override: float | None, on_start=None) -> SpecResult:
-    argv = [sys.executable, "-m", "mmode", "analyze", str(spec), "--format", "json",
+    argv = [sys.executable, "-m", "mmode", "analyze", "--format", "json",
             "--timeout", str(timeout_override or options.timeout),
             "--decomposition", options.decomposition, "--multiplicity", options.multiplicity,
             "--no-progress"]
@@ -223,6 +223,9 @@ def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None
         argv += ["--memory-limit", memory]
     if options.singular_path:
         argv += ["--singular", options.singular_path]
+    # The path last, after '--': a spec named --help.yaml or --wide is no option; one
+    # named - is that file, not standard input (analyze reads ./- as - too: pathlib).
+    argv += ["--", str(spec) if str(spec) != "-" else os.path.abspath(spec)]
     # MMODE_BATCH: which batch a child belongs to (for a person, and the tests)
     env = dict(os.environ, MMODE_CORES=str(cores), MMODE_BATCH=str(os.getpid()))
     start = time.monotonic()
