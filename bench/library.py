@@ -1,7 +1,8 @@
-"""The README's table of mechanisms, generated from a run of mmode on mechanisms/.
+"""The library's table of mechanisms (mechanisms/README.md), generated from a run of
+mmode on mechanisms/.
 
     python bench/library.py            # print the table
-    python bench/library.py --readme   # and replace it in README.md
+    python bench/library.py --write    # and replace it in mechanisms/README.md
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from mmode.cli import run_analyze
 from mmode.spec.reader import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
+LIBRARY_README = ROOT / "mechanisms" / "README.md"
 BEGIN, END = "<!-- library-table -->", "<!-- /library-table -->"
 
 
@@ -31,12 +33,14 @@ def _short_source(text: str) -> str:
 
 def row(spec: Path, timeout: float) -> list[str]:
     mech = load_spec(spec)
+    # The spec file, linked from mechanisms/README.md beside it.
+    name = f"[{mech.name}]({spec.name})"
     out = io.StringIO()
     start = time.perf_counter()
     status = run_analyze(spec, output_format="json", out=out, timeout=timeout)
     seconds = time.perf_counter() - start
     if status not in (0, 4):
-        return [mech.name, _short_source(mech.source), str(len(mech.variables)),
+        return [name, _short_source(mech.source), str(len(mech.variables)),
                 f"exit {status}", "", "", "", "", f"{seconds:.1f} s"]
     r = json.loads(out.getvalue())
     # * a singular mode; ? its singular locus was not computed (time limit)
@@ -46,7 +50,7 @@ def row(spec: Path, timeout: float) -> list[str]:
         parts = r["singular_set"]
         found = (f"{len(parts)} of dimension " + ", ".join(str(s["dimension"]) for s in parts)
                  if parts else "none")
-        return [mech.name, _short_source(mech.source), str(len(mech.variables)),
+        return [name, _short_source(mech.source), str(len(mech.variables)),
                 str(len(r["modes"])), dims, "?", f"{found} so far; not computed: "
                 + "; ".join(r["not_computed"]), "", f"{seconds:.1f} s (limit)"]
     pts = [p for p in r["singular_points"] if p["generic_point_of"] is None]
@@ -56,7 +60,7 @@ def row(spec: Path, timeout: float) -> list[str]:
     parts = r["singular_set"]
     parts_text = (f" + {len(parts)} of dimension "
                   + ", ".join(str(s["dimension"]) for s in parts)) if parts else ""
-    return [mech.name, _short_source(mech.source), str(len(mech.variables)), str(len(r["modes"])),
+    return [name, _short_source(mech.source), str(len(mech.variables)), str(len(r["modes"])),
             dims, _real_column(r["modes"]), f"{len(pts)} ({real} real){parts_text}",
             str(tangential), f"{seconds:.1f} s"]
 
@@ -83,16 +87,16 @@ def table(timeout: float) -> str:
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--readme", action="store_true", help="write the table into README.md")
+    parser.add_argument("--write", action="store_true",
+                        help="write the table into mechanisms/README.md")
     parser.add_argument("--timeout", type=float, default=300.0)
     args = parser.parse_args(argv)
     text = table(args.timeout)
     sys.stdout.write(text)
-    if args.readme:
-        readme = ROOT / "README.md"
-        content = readme.read_text()
+    if args.write:
+        content = LIBRARY_README.read_text()
         start, end = content.index(BEGIN) + len(BEGIN), content.index(END)
-        readme.write_text(content[:start] + "\n" + text + content[end:])
+        LIBRARY_README.write_text(content[:start] + "\n" + text + content[end:])
     return 0
 
 

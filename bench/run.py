@@ -12,10 +12,12 @@ For every mechanism in mechanisms/ (or those given):
     --runs), and the slowest point's run over the median point's run (issue 11:
     at most 10x; exchanged points of a symmetric mechanism should cost the same).
 Medians over --runs runs; ratios are baseline / mmode (speed-up) and
-mmode / floor (overhead).  Writes the results as JSON too (--json).
+mmode / floor (overhead).  Writes the results as JSON too (--json); --readme
+rewrites the tables of bench/README.md from bench/results.json and bench/spatial.json.
 
     python bench/run.py [--runs 5] [--bound 120] [--json bench/results.json] [SPEC ...]
     python bench/run.py --points-only [--runs 3] [--json FILE] [SPEC ...]  # that column
+    python bench/run.py --readme
 """
 
 from __future__ import annotations
@@ -39,6 +41,9 @@ from mmode.stages.points import find_points, poly_in_a
 from mmode.algebra.polynomials import to_singular
 from mmode.singular import find_singular, run_singular
 from mmode.spec.reader import load_spec
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import spatial  # noqa: E402  (bench/spatial.py: its table's rendering)
 
 ROOT = Path(__file__).resolve().parent.parent
 STAGES = ("decomposition", "singular_locus", "intersections", "points", "tangent_cones",
@@ -181,15 +186,14 @@ def time_points(spec, runs, timeout):
     return {"points": points, "ratio": ratio, "note": None if runs_ else "no singular points"}
 
 
-def print_points(name, pts):
+def points_line(pts) -> str:
     if pts["ratio"] is None:
-        print(f"  points: {pts['note']}")
-        return
+        return f"  points: {pts['note']}"
     slowest = max(pts["points"], key=lambda k: pts["points"][k]["run"])
-    print(f"  points {len(pts['points'])}: median run "
-          f"{fmt(median([p['run'] for p in pts['points'].values()]))}, slowest "
-          f"{slowest} {fmt(pts['points'][slowest]['run'])}, ratio {pts['ratio']:.2f}"
-          + ("" if pts["ratio"] <= 10 else "  (over 10)"))
+    return (f"  points {len(pts['points'])}: median run "
+            f"{fmt(median([p['run'] for p in pts['points'].values()]))}, slowest "
+            f"{slowest} {fmt(pts['points'][slowest]['run'])}, ratio {pts['ratio']:.2f}"
+            + ("" if pts["ratio"] <= 10 else "  (over 10)"))
 
 
 def time_floor(spec, runs, singular):
@@ -219,6 +223,60 @@ def overhead_target(floor: float | None) -> float | None:
     return None if floor is None else 1.5 * floor + 0.4
 
 
+def header_line(results) -> str:
+    return (f"Singular {results['singular']['version']} ({results['singular']['path']}); "
+            f"{results['machine']['cpus']} CPUs")
+
+
+def mechanism_lines(name: str, entry: dict, results: dict) -> list[str]:
+    """One mechanism's table, from its entry of the results (the JSON)."""
+    mm, lit, floor = entry["mmode"], entry["literal"], entry["floor"]
+    lit_total = entry["literal_total"]
+    limit = (f"{results['timeout']:g} s limit" if "timeout" in results else "time limit")
+    lines = [f"{name}  (median of {results['runs']})"
+             + ("" if mm["status"] == "ok" else f"  [mmode hit its {limit}]"),
+             f"  {'stage':<16}{'mmode':>12}{'literal':>12}{'speed-up':>10}"]
+    for stage in STAGES:
+        m, literal = mm["stages"][stage], lit.get(stage)
+        lines.append(f"  {stage:<16}{fmt(m):>12}{fmt(literal):>12}"
+                     f"{fmt(ratio(literal, m), 'x'):>10}")
+    lines.append(f"  {'whole (Singular)':<16}{fmt(mm['singular']):>12}{fmt(lit_total):>12}"
+                 f"{fmt(ratio(lit_total, mm['singular']), 'x'):>10}")
+    lines.append(f"  {'mmode process':<16}{fmt(mm['process']):>12}   floor {fmt(floor)}"
+                 f"   overhead {fmt(ratio(mm['process'], floor), 'x')}")
+    if floor is not None:
+        target = overhead_target(floor)
+        lines.append(f"  {'target':<16}{fmt(target):>12}   (1.5 x floor + 0.4 s): "
+                     + ("met" if mm["process"] <= target else "NOT met"))
+    lines.append(points_line(entry["points"]))
+    lines += [f"  literal: {note} (counted as the bound)" for note in lit["unfinished"]]
+    return lines
+
+
+def render(results: dict) -> str:
+    """The whole table, as the run printed it, from the results alone."""
+    blocks = [header_line(results)]
+    blocks += ["\n".join(mechanism_lines(name, entry, results))
+               for name, entry in results["mechanisms"].items()]
+    return "\n\n".join(blocks) + "\n"
+
+
+README = ROOT / "bench" / "README.md"
+BLOCKS = {"results": ("bench/results.json", render),
+          "spatial": ("bench/spatial.json", spatial.render)}
+
+
+def with_tables(text: str) -> str:
+    """bench/README.md's text with its tables made from bench/results.json and
+    bench/spatial.json: each between <!-- bench:NAME --> and <!-- /bench:NAME -->."""
+    for name, (path, make) in BLOCKS.items():
+        begin, end = f"<!-- bench:{name} -->\n", f"<!-- /bench:{name} -->"
+        table = make(json.loads((ROOT / path).read_text()))
+        start, stop = text.index(begin) + len(begin), text.index(end)
+        text = text[:start] + "```text\n" + table + "```\n" + text[stop:]
+    return text
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("specs", nargs="*", type=Path)
@@ -230,7 +288,13 @@ def main(argv=None):
                         help="mmode's --timeout (a run that hits it is marked)")
     parser.add_argument("--points-only", action="store_true",
                         help="only the per-point local runs and their ratio")
+    parser.add_argument("--readme", action="store_true",
+                        help="run nothing: rewrite bench/README.md's tables from "
+                             "bench/results.json and bench/spatial.json")
     args = parser.parse_args(argv)
+    if args.readme:
+        README.write_text(with_tables(README.read_text()))
+        return 0
     specs = args.specs or sorted((ROOT / "mechanisms").glob("*.yaml"))
     if args.points_only:
         out = {}
@@ -238,24 +302,25 @@ def main(argv=None):
         for spec in specs:
             print(Path(spec).stem)
             out[Path(spec).stem] = time_points(spec, args.runs, args.timeout)
-            print_points(Path(spec).stem, out[Path(spec).stem])
+            print(points_line(out[Path(spec).stem]))
         if args.json:
             args.json.write_text(json.dumps(out, indent=2) + "\n")
         return 0
     singular = find_singular()
     results = {"machine": {"cpus": os.cpu_count(), "platform": platform.platform(),
                            "python": platform.python_version()},
-               "runs": args.runs, "bound": args.bound, "mechanisms": {}}
+               "runs": args.runs, "bound": args.bound, "timeout": args.timeout,
+               "mechanisms": {}}
     results["singular"] = {"path": singular.path, "version": subprocess.run(
         [singular.path, "--dump-versiontuple"], capture_output=True, text=True).stdout.strip()}
-    print(f"Singular {results['singular']['version']} ({singular.path}); {os.cpu_count()} CPUs")
+    print(header_line(results))
     for spec in specs:
         mm = time_mmode(spec, args.runs, args.timeout)
         lit = time_literal(spec, args.bound)
         floor = time_floor(spec, args.runs, singular)
         pts = time_points(spec, args.runs, args.timeout)
         lit_total = lit.get("whole")
-        results["mechanisms"][Path(spec).stem] = {
+        entry = results["mechanisms"][Path(spec).stem] = {
             "mmode": mm, "literal": lit, "floor": floor, "literal_total": lit_total,
             "points": pts,
             "speedup_vs_literal": ratio(lit_total, mm["singular"]),
@@ -263,24 +328,7 @@ def main(argv=None):
             "overhead_target": overhead_target(floor),
             "overhead_target_met": (None if floor is None
                                     else mm["process"] <= overhead_target(floor))}
-        print(f"\n{Path(spec).stem}  (median of {args.runs})"
-              + ("" if mm["status"] == "ok" else f"  [mmode hit its {args.timeout:g} s limit]"))
-        print(f"  {'stage':<16}{'mmode':>12}{'literal':>12}{'speed-up':>10}")
-        for name in STAGES:
-            m = mm["stages"][name]
-            literal = lit.get(name)
-            print(f"  {name:<16}{fmt(m):>12}{fmt(literal):>12}{fmt(ratio(literal, m), 'x'):>10}")
-        print(f"  {'whole (Singular)':<16}{fmt(mm['singular']):>12}{fmt(lit_total):>12}"
-              f"{fmt(ratio(lit_total, mm['singular']), 'x'):>10}")
-        print(f"  {'mmode process':<16}{fmt(mm['process']):>12}   floor {fmt(floor)}"
-              f"   overhead {fmt(ratio(mm['process'], floor), 'x')}")
-        if floor is not None:
-            target = overhead_target(floor)
-            print(f"  {'target':<16}{fmt(target):>12}   (1.5 x floor + 0.4 s): "
-                  + ("met" if mm["process"] <= target else "NOT met"))
-        print_points(Path(spec).stem, pts)
-        for note in lit["unfinished"]:
-            print(f"  literal: {note} (counted as the bound)")
+        print("\n" + "\n".join(mechanism_lines(Path(spec).stem, entry, results)))
     if args.json:
         args.json.write_text(json.dumps(results, indent=2) + "\n")
     return 0

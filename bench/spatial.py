@@ -131,6 +131,43 @@ def fmt(x) -> str:
     return "-" if x is None else f"{x:.2f} s"
 
 
+HEADER = (f"{'mechanism':<28}{'mmode':>10}{'exit':>6}{'modes':>7}{'op.':>5}"
+          f"{'not comp.':>11}{'60 s':>6}{'literal':>11}{'lit/mm':>8}")
+
+
+def header_lines(results: dict) -> list[str]:
+    return [f"Singular start (libraries loaded, quit): {fmt(results['start'])}; "
+            f"{results['cpus']} CPUs; medians of {results['runs']}", HEADER, "-" * len(HEADER)]
+
+
+def mechanism_lines(name: str, entry: dict, results: dict) -> list[str]:
+    """One mechanism's row (and its notes), from its entry of the results (the JSON)."""
+    mm, lit = entry["mmode"], entry["literal"]
+    ok = mm["exit"] == 0 and not mm.get("not_computed") and mm["seconds"] <= 60
+    ratio = (lit["seconds"] / mm["seconds"] if lit["seconds"] and mm["seconds"] else None)
+    literal = fmt(lit["seconds"]) + ("+" if lit["unfinished"] else "")
+    lines = [f"{name:<28}{fmt(mm['seconds']):>10}{mm['exit']:>6}"
+             f"{mm.get('modes', '-')!s:>7}{mm.get('operation_modes') or '-'!s:>5}"
+             f"{len(mm.get('not_computed') or []):>11}{'yes' if ok else 'no':>6}"
+             f"{literal:>11}{'-' if ratio is None else f'{ratio:.1f}x':>8}"]
+    if "message" in mm:
+        lines.append(f"  mmode: {mm['message']}")
+    if "message" in lit:
+        lines.append(f"  literal: {lit['message']}")
+    if lit["unfinished"]:
+        lines.append(f"  literal: {', '.join(lit['unfinished'])} not done within "
+                     f"{results['bound']:g} s (counted as the bound: '+')")
+    return lines
+
+
+def render(results: dict) -> str:
+    """The whole table, as the run printed it, from the results alone."""
+    lines = header_lines(results)
+    for name, entry in results["mechanisms"].items():
+        lines += mechanism_lines(name, entry, results)
+    return "\n".join(lines) + "\n"
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("specs", nargs="*", type=Path)
@@ -141,32 +178,14 @@ def main(argv=None) -> int:
     parser.add_argument("--json", type=Path, help="write the results here as JSON")
     args = parser.parse_args(argv)
     specs = args.specs or [ROOT / "mechanisms" / f"{name}.yaml" for name in SPATIAL]
-    start = time_start(args.runs)
-    print(f"Singular start (libraries loaded, quit): {fmt(start)}; {os.cpu_count()} CPUs; "
-          f"medians of {args.runs}")
-    header = (f"{'mechanism':<28}{'mmode':>10}{'exit':>6}{'modes':>7}{'op.':>5}"
-              f"{'not comp.':>11}{'60 s':>6}{'literal':>11}{'lit/mm':>8}")
-    print(header)
-    print("-" * len(header))
-    results = {"start": start, "runs": args.runs, "bound": args.bound, "mechanisms": {}}
+    results = {"start": time_start(args.runs), "cpus": os.cpu_count(), "runs": args.runs,
+               "bound": args.bound, "mechanisms": {}}
+    print("\n".join(header_lines(results)))
     for spec in specs:
-        mm = time_mmode(spec, args.runs, args.timeout)
-        lit = time_literal(spec, args.runs, args.bound)
-        results["mechanisms"][spec.stem] = {"mmode": mm, "literal": lit}
-        ok = mm["exit"] == 0 and not mm.get("not_computed") and mm["seconds"] <= 60
-        ratio = (lit["seconds"] / mm["seconds"] if lit["seconds"] and mm["seconds"] else None)
-        literal = fmt(lit["seconds"]) + ("+" if lit["unfinished"] else "")
-        print(f"{spec.stem:<28}{fmt(mm['seconds']):>10}{mm['exit']:>6}"
-              f"{mm.get('modes', '-')!s:>7}{mm.get('operation_modes') or '-'!s:>5}"
-              f"{len(mm.get('not_computed') or []):>11}{'yes' if ok else 'no':>6}"
-              f"{literal:>11}{'-' if ratio is None else f'{ratio:.1f}x':>8}")
-        if "message" in mm:
-            print(f"  mmode: {mm['message']}")
-        if "message" in lit:
-            print(f"  literal: {lit['message']}")
-        if lit["unfinished"]:
-            print(f"  literal: {', '.join(lit['unfinished'])} not done within "
-                  f"{args.bound:g} s (counted as the bound: '+')")
+        entry = results["mechanisms"][spec.stem] = {
+            "mmode": time_mmode(spec, args.runs, args.timeout),
+            "literal": time_literal(spec, args.runs, args.bound)}
+        print("\n".join(mechanism_lines(spec.stem, entry, results)))
     if args.json:
         args.json.write_text(json.dumps(results, indent=2) + "\n")
     return 0
