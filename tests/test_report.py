@@ -389,10 +389,10 @@ def test_a_spec_on_stdin_is_analysed():
     assert data["mechanism"]["file"] == "<stdin>" and len(data["modes"]) == 3
 
 
-def test_every_json_key_is_in_the_readme():
-    """The README's JSON table names every key of the recorded reports (the keys of
+def test_every_json_key_is_in_the_reference():
+    """docs/report.md's JSON table names every key of the recorded reports (the keys of
     timings.runs are the steps' names, which it describes as such)."""
-    readme = (ROOT / "README.md").read_text().split("### JSON", 1)[1].split("\n## ", 1)[0]
+    readme = (ROOT / "docs/report.md").read_text().split("## JSON", 1)[1].split("\n## ", 1)[0]
     keys = set()
 
     def walk(value, parent=None):
@@ -415,11 +415,11 @@ def test_a_report_of_another_kind_is_bad_input():
         Report.from_json({"schema_version": 1, "modes": [{"id": 1}]})
 
 
-def test_the_schema_has_an_id_and_the_readme_shows_the_modeline():
+def test_the_schema_has_an_id_and_the_spec_reference_shows_the_modeline():
     from mmode.spec.reader import SPEC_SCHEMA
     schema = json.loads((ROOT / "mechanisms/spec.schema.json").read_text())
     assert schema["$id"] == SPEC_SCHEMA["$id"] == "urn:mmode:spec-schema:1"
-    readme = (ROOT / "README.md").read_text()
+    readme = (ROOT / "docs/spec.md").read_text()
     assert "# yaml-language-server: $schema=../mechanisms/spec.schema.json\n" in readme
 
 
