@@ -14,6 +14,7 @@ the recordings without Singular."""
 
 from __future__ import annotations
 
+from mmode.report.document import to_json
 import io
 import json
 import re
@@ -95,12 +96,12 @@ def record(case: Path, fresh: bool = False) -> None:
         shutil.rmtree(folder, ignore_errors=True)
         folder.mkdir()
         digests = {}
-        for step in report.to_json()["timings"]["runs"]:
+        for step in to_json(report)["timings"]["runs"]:
             shutil.copy(Path(kept) / f"{step}.out", folder / f"{step}.out")
             digests[step] = script_digest((Path(kept) / f"{step}.sing").read_text())
         (folder / "scripts.json").write_text(json.dumps(digests, indent=1, sort_keys=True)
                                              + "\n")
-    data = normalised(report.to_json())
+    data = normalised(to_json(report))
     (folder / "report.json").write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     (folder / "report.txt").write_text(normalised_text(terminal_text(report)))
 

@@ -10,6 +10,7 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
+from mmode.report.document import to_json
 from mmode.pipeline import analysis
 from mmode.report import figures  # noqa: E402
 from mmode.spec.drawing import angle_names, mechanism_json  # noqa: E402  # noqa: E402
@@ -29,7 +30,7 @@ def report_of(stem: str) -> dict:
     adds them, the mechanism's angles and drawing)."""
     mechanism = load_spec(MECHANISMS / f"{stem}.yaml")
     options = analysis.Options(find_singular(), timeout=60, pictures=True)
-    report = json.loads(json.dumps(analysis.analyze(mechanism, options).to_json()))  # as read back
+    report = json.loads(json.dumps(to_json(analysis.analyze(mechanism, options))))  # as read back
     for key, value in mechanism_json(mechanism).items():
         report["mechanism"].setdefault(key, value)
     return report

@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from conftest import FIXTURES
+from mmode.report.document import from_json
 from mmode.cli import run_report
 from mmode.report.html import HtmlFormatter, html_environment
 from mmode.model.report import Report
@@ -33,7 +34,7 @@ except ImportError:
 
 
 def recorded(name: str) -> Report:
-    return Report.from_json(json.loads((REPORTS / f"{name}.json").read_text()))
+    return from_json(json.loads((REPORTS / f"{name}.json").read_text()))
 
 
 class _Tags(HTMLParser):

@@ -10,6 +10,7 @@ import pytest
 
 from recordings import GOLDEN, normalised, normalised_text, terminal_text
 
+from mmode.report.document import to_json, from_json
 from mmode.pipeline import analysis
 from mmode.errors import SingularFailed
 from mmode.report.formats import Report
@@ -34,7 +35,7 @@ def test_every_golden_case_has_a_recording():
 def test_the_replayed_analysis_gives_the_recorded_reports(case):
     report = replayed(case)
     recorded = json.loads((case / "recorded" / "report.json").read_text())
-    assert normalised(report.to_json()) == recorded
+    assert normalised(to_json(report)) == recorded
     assert normalised_text(terminal_text(report)) == \
         (case / "recorded" / "report.txt").read_text()
 
@@ -43,7 +44,7 @@ def test_the_replayed_analysis_gives_the_recorded_reports(case):
 def test_a_recorded_report_reads_back_into_the_same_report(case):
     """mmode report's reader: the JSON a run wrote gives the same terminal report."""
     recorded = json.loads((case / "recorded" / "report.json").read_text())
-    assert normalised_text(terminal_text(Report.from_json(recorded))) == \
+    assert normalised_text(terminal_text(from_json(recorded))) == \
         (case / "recorded" / "report.txt").read_text()
 
 
@@ -173,7 +174,7 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
     # formulation's note (no race)
     recorded = json.loads((folder / "report.json").read_text())
     first = f"; {DYAD_ROUTE}; local standard bases by Mora's algorithm"
-    got = normalised(report.to_json())
+    got = normalised(to_json(report))
     for p in recorded["singular_points"]:
         for im in p["intersection_multiplicities"]:
             assert im["method"].endswith(first)

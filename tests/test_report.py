@@ -8,6 +8,7 @@ import json
 import pytest
 
 from conftest import ROOT
+from mmode.report.document import to_json, from_json
 from mmode.cli import run_analyze
 from mmode.report.escaping import markdown_text, printable
 from mmode.report.markdown import MarkdownFormatter
@@ -206,14 +207,15 @@ from dataclasses import replace  # noqa: E402
 from conftest import FIXTURES  # noqa: E402
 from mmode.cli import run_report  # noqa: E402  # noqa: E402
 from mmode.errors import BadOption  # noqa: E402  # noqa: E402
-from mmode.model.report import SingularSetPart, real_lines  # noqa: E402  # noqa: E402
+from mmode.model.report import SingularSetPart
+from mmode.report.derived import real_lines  # noqa: E402  # noqa: E402
 
 REPORTS = FIXTURES / "reports"
 RECORDED = sorted(p.stem for p in REPORTS.glob("*.json"))
 
 
 def recorded(name: str) -> Report:
-    return Report.from_json(json.loads((REPORTS / f"{name}.json").read_text()), name)
+    return from_json(json.loads((REPORTS / f"{name}.json").read_text()), name)
 
 
 @pytest.mark.parametrize("name", RECORDED)
@@ -227,25 +229,25 @@ def test_analyze_json_read_back_is_identical(tmp_path):
     assert run_analyze(ROOT / "mechanisms/four-bar-equal-links.yaml", output_format="json",
                        out=out) == 0
     text = out.getvalue()
-    assert JsonFormatter().format(Report.from_json(json.loads(text))) == text
+    assert JsonFormatter().format(from_json(json.loads(text))) == text
 
 
 def test_the_transition_graphs_of_the_paper():
     """Sec. 3.1: the slider-crank's two modes meet tangentially (i = 2) at q+ and q-;
     Sec. 3.2: the 4-bar's three modes meet pairwise, transversally (i = 1)."""
-    slider = recorded("slider-crank-two-circles").to_json()["transition_graph"]
+    slider = to_json(recorded("slider-crank-two-circles"))["transition_graph"]
     assert slider["nodes"] == [{"id": "V1", "dof": 1, "real_motion": True},
                                {"id": "V2", "dof": 1, "real_motion": True}]
     assert [(e["modes"], e["value"], e["tangential"]) for e in slider["edges"]] == [
         (["V1", "V2"], 2, True)] * 2
-    four = recorded("four-bar-equal-links").to_json()["transition_graph"]
+    four = to_json(recorded("four-bar-equal-links"))["transition_graph"]
     assert sorted((tuple(e["modes"]), e["value"], e["tangential"]) for e in four["edges"]) == [
         (("V1", "V2"), 1, False), (("V1", "V3"), 1, False), (("V2", "V3"), 1, False)]
     assert {e["at"] for e in four["edges"]} == {"q1", "q2", "q3"}
 
 
 def test_numeric_values_are_numbers_beside_the_strings():
-    point = recorded("slider-crank-two-circles").to_json()["singular_points"][0]
+    point = to_json(recorded("slider-crank-two-circles"))["singular_points"][0]
     assert point["numeric"][:2] == ["0.5", "-0.866025403784"]
     assert point["numeric_values"][:2] == [[0.5, 0.0], [-0.866025403784, 0.0]]
 
@@ -255,21 +257,21 @@ def test_numeric_values_are_numbers_beside_the_strings():
                                          ("1e-05+2e+03i", [1e-05, 2000.0]),
                                          ("inf", [None, 0.0])])
 def test_numeric_value(text, value):
-    from mmode.model.report import numeric_value
+    from mmode.report.derived import numeric_value
     assert numeric_value(text) == value
 
 
 def test_joint_angles_in_degrees():
     # q1.1 = (1/2, -sqrt(3)/2, 1/2, sqrt(3)/2, 1, 0): theta1 = -60, theta2 = 60 degrees.
     report = recorded("slider-crank-two-circles")
-    angles = report.to_json()["singular_points"][0]["joint_angles"]
+    angles = to_json(report)["singular_points"][0]["joint_angles"]
     assert [(a["angle"], a["degrees"]) for a in angles] == [("θ1", -60.0), ("θ2", 60.0)]
     text = TerminalFormatter().format(report)
     assert re.search(r"^q1\.1 +-60 +60$", text, re.M)
     complex_point = replace(report.singular_points[0], real=False)
     report.singular_points = [complex_point]
     assert "complex point: no real angle" in TerminalFormatter().format(report)
-    assert report.to_json()["singular_points"][0]["joint_angles"][0]["degrees"] is None
+    assert to_json(report)["singular_points"][0]["joint_angles"][0]["degrees"] is None
 
 
 def test_the_change_point_cone_is_two_real_lines():
@@ -412,7 +414,7 @@ def test_every_json_key_is_in_the_reference():
 
 def test_a_report_of_another_kind_is_bad_input():
     with pytest.raises(BadOption, match="not a complete mmode analysis report"):
-        Report.from_json({"schema_version": 1, "modes": [{"id": 1}]})
+        from_json({"schema_version": 1, "modes": [{"id": 1}]})
 
 
 def test_the_schema_has_an_id_and_the_spec_reference_shows_the_modeline():
@@ -492,7 +494,7 @@ def test_nan_and_deep_nesting_are_no_report(tmp_path):
 
 
 def test_meetings_at_complex_points_are_no_real_transitions():
-    from mmode.model.report import transition_graph
+    from mmode.report.derived import transition_graph
     report = recorded("slider-crank-two-circles")
     for point in report.singular_points:
         point.real = False  # as if the circles touched at complex points only
@@ -522,7 +524,7 @@ GOLDEN_REPORTS = ROOT / "tests" / "golden"
 
 def _golden(case: str) -> Report:
     path = GOLDEN_REPORTS / case / "recorded" / "report.json"
-    return Report.from_json(json.loads(path.read_text()), case)
+    return from_json(json.loads(path.read_text()), case)
 
 
 @pytest.mark.parametrize("form, degree, words", [

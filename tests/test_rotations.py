@@ -15,6 +15,7 @@ import yaml
 
 from conftest import ROOT
 from helpers import analyze_json
+from mmode.report.document import to_json, from_json
 from mmode.pipeline import analysis
 from mmode.stages import rotations
 from mmode.cli import run_analyze
@@ -175,7 +176,7 @@ def test_equations_that_are_not_invariant_are_refused(tmp_path, capsys):
 
 
 def _terminal(data):
-    return TerminalFormatter(width=None).format(Report.from_json(data))
+    return TerminalFormatter(width=None).format(from_json(data))
 
 
 @pytest.mark.singular
@@ -195,7 +196,7 @@ def test_the_report_counts_operation_modes_first():
     great = [f"V{m['id']}" for m in report["modes"] if "q0" in m["generators"]]
     assert sorted(" ".join(row[2:]) for row in rows) == sorted([", ".join(small), great[0]])
     assert "same pose" in text.split("Singular points (4 isolated)")[1].splitlines()[1]
-    markdown = MarkdownFormatter().format(Report.from_json(analyze_json(CIRCLES)))
+    markdown = MarkdownFormatter().format(from_json(analyze_json(CIRCLES)))
     assert "## Operation modes (2; q and -q are the same pose)" in markdown
     assert "| operation mode | DOF | primes over Q |" in markdown
 
@@ -210,13 +211,13 @@ def test_the_report_says_which_unit_constraint_mmode_added():
     text = TerminalFormatter(width=None).format(report)
     assert ("Rotations (q and -q are the same pose): (q0, q1, q2, q3), unit constraint "
             "q0^2 + q1^2 + q2^2 + q3^2 - 1 added by mmode") in text
-    assert report.to_json()["mechanism"]["rotations"][0]["added"] is True
+    assert to_json(report)["mechanism"]["rotations"][0]["added"] is True
 
 
 @pytest.mark.singular
 def test_json_round_trip_keeps_the_operation_modes():
     data = analyze_json(TWO_GROUPS)
-    again = Report.from_json(json.loads(json.dumps(data))).to_json()
+    again = to_json(from_json(json.loads(json.dumps(data))))
     for key in ("operation_modes", "singular_configurations"):
         assert again[key] == data[key]
     assert again["mechanism"]["rotations"] == data["mechanism"]["rotations"]
@@ -289,20 +290,20 @@ def test_operation_modes_not_computed_are_said_so():
     data["mechanism"]["rotations"] = [{"variables": ["q0", "q1", "q2", "q3"],
                                        "unit_constraint": "q0^2 + q1^2 + q2^2 + q3^2 - 1",
                                        "added": True}]
-    report = Report.from_json(data)
-    assert report.to_json()["operation_modes"] is None
+    report = from_json(data)
+    assert to_json(report)["operation_modes"] is None
     text = TerminalFormatter(width=None).format(report)
     assert ("2 primes over Q; which of them are one operation mode (q and -q are the same "
             "pose) was not computed") in text
     assert "Operation modes: not computed" in text
-    (mismatch,) = compare({"operation_modes": 1}, report.to_json())
+    (mismatch,) = compare({"operation_modes": 1}, to_json(report))
     assert mismatch.got is None
 
 
 @pytest.mark.singular
 def test_the_html_report_has_the_operation_modes():
     from mmode.report.html import HtmlFormatter
-    page = HtmlFormatter().format(Report.from_json(analyze_json(CIRCLES)))
+    page = HtmlFormatter().format(from_json(analyze_json(CIRCLES)))
     assert '<h3 id="operation-modes">Operation modes (q and -q are the same pose)</h3>' in page
     rows = page.split('<table class="operation-modes">')[1].split("</table>")[0]
     small = sorted(f"V{m['id']}" for m in analyze_json(CIRCLES)["modes"]
@@ -310,7 +311,7 @@ def test_the_html_report_has_the_operation_modes():
     assert rows.count("<tr><td>O") == 2 and f"<td>{', '.join(small)}</td>" in rows
     configurations = page.split('<p class="configurations">')[1].split("</p>")[0]
     assert configurations.count(" = ") == 2  # 4 points, 2 configurations
-    plain = HtmlFormatter().format(Report.from_json(analyze_json(
+    plain = HtmlFormatter().format(from_json(analyze_json(
         GOLDEN / "planes-meeting-in-a-line" / "spec.yaml")))
     assert "operation-modes" not in plain and 'class="configurations"' not in plain
 
@@ -334,7 +335,7 @@ def _replayed(case: str) -> dict:
     from mmode.singular import Replay, Singular
     folder = GOLDEN / case / "recorded"
     options = analysis.Options(Singular("replay"), runner=Replay.of_recording(folder))
-    return analysis.analyze(load_spec(GOLDEN / case / "spec.yaml"), options).to_json()
+    return to_json(analysis.analyze(load_spec(GOLDEN / case / "spec.yaml"), options))
 
 
 def test_a_galois_orbit_goes_to_the_orbit_of_its_negated_prime():

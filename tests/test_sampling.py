@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from mmode.report.document import to_json
 from mmode.pipeline import analysis
 from mmode.algebra import numeric
 from mmode.stages import sampling
@@ -45,7 +46,7 @@ def with_curves_or_surfaces():
 @pytest.mark.singular
 @pytest.mark.parametrize("spec", with_curves_or_surfaces())
 def test_every_sample_is_a_point_of_its_mode(spec):
-    report = analysed(spec).to_json()
+    report = to_json(analysed(spec))
     variables = report["variables"]
     sampled = 0
     for mode in report["modes"]:
@@ -84,7 +85,7 @@ def tangent(generators, q):
 def test_every_branch_through_the_4bar_singular_points_is_sampled():
     """The paper's 4-bar: 3 singular points, 2 modes through each (Sec. 3.2); each mode
     has samples close to each of its singular points on both sides of it."""
-    report = analysed(MECHANISMS / "four-bar-equal-links.yaml").to_json()
+    report = to_json(analysed(MECHANISMS / "four-bar-equal-links.yaml"))
     variables = report["variables"]
     # the foldings (by hand: all s_i = 0 and c_i = +-1 with c1 + c2 + c3 = 1), in
     # (c1, s1, c2, s2, c3, s3)

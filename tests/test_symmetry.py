@@ -13,6 +13,7 @@ import sympy
 
 from conftest import ROOT
 from helpers import analyze_json
+from mmode.report.document import to_json, from_json
 from mmode.pipeline import analysis
 from mmode.stages import symmetry
 from mmode.stages.records import (Decomposition, ModeFacts, OperationImages, Orbit, Part, Points,
@@ -186,7 +187,7 @@ def _replayed() -> dict:
     from mmode.singular import Replay, Singular
     folder = ROOT / "tests" / "golden" / CASE / "recorded"
     options = analysis.Options(Singular("replay"), runner=Replay.of_recording(folder))
-    return analysis.analyze(load_spec(SPEC), options).to_json()
+    return to_json(analysis.analyze(load_spec(SPEC), options))
 
 
 def test_the_carried_point_has_the_hand_values_replayed():
@@ -202,7 +203,7 @@ def test_the_text_report_says_the_facts_were_carried():
     from mmode.model.report import Report
     from mmode.report.terminal import TerminalFormatter
     data = _replayed()
-    text = TerminalFormatter(width=None).format(Report.from_json(data))
+    text = TerminalFormatter(width=None).format(from_json(data))
     (point,) = [p for p in data["singular_points"] if p.get("carried_from")]
     source = point["carried_from"]["points"][0]
     assert (f"Local facts carried from {source} by the sign change (c, s) -> -(c, s)"
@@ -241,7 +242,7 @@ def test_pairs_left_to_the_modular_route_at_a_carried_point_are_not_said_carried
     # by hand (the spec's description): i = 1, 1 and 3 at each point
     assert sorted(im["value"] for im in ims) == [1, 1, 3]
     assert not any("carried from" in im["method"] for im in ims)
-    text = TerminalFormatter(width=None).format(Report.from_json(data))
+    text = TerminalFormatter(width=None).format(from_json(data))
     (line,) = [t for t in text.splitlines() if t.startswith("Local facts carried")]
     assert line.endswith("(not computed again, except the intersection multiplicities of "
                          "V1-V2, V1-V3, V2-V3: left to the modular route, computed at these "
@@ -264,7 +265,7 @@ def test_a_source_stopped_by_the_time_limit_leaves_its_image_not_computed():
         return replay.run(singular, script, step=step, **kw)
 
     options = analysis.Options(Singular("replay"), runner=Runner(run, replay.first))
-    report = analysis.analyze(load_spec(SPEC), options).to_json()
+    report = to_json(analysis.analyze(load_spec(SPEC), options))
     assert report["status"] == "timeout"
     points = {p["id"]: p for p in report["singular_points"]}
     assert set(points) == {"q1", "q2"}
@@ -286,7 +287,7 @@ def test_the_html_report_says_the_facts_were_carried():
     for p in data["singular_points"]:  # the methods' notes left out: the line must stand alone
         for im in p["intersection_multiplicities"]:
             im["method"] = im["method"].split("; carried from")[0]
-    page = html_module.unescape(HtmlFormatter().format(Report.from_json(data)))
+    page = html_module.unescape(HtmlFormatter().format(from_json(data)))
     section = page.split(f'id="point-{point["id"]}"')[1].split("<h3")[0]
     source = point["carried_from"]["points"][0]
     assert f"Local facts carried from {source} by the sign change (c, s) -> -(c, s)" in section

@@ -24,7 +24,7 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
     """What `mmode report` does; returns the exit status."""
     import json
     from mmode.report.formats import OutputFormat
-    from mmode.model.report import Report
+    from mmode.report.document import from_json, to_json
     out = out or sys.stdout
 
     def work():
@@ -44,7 +44,7 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
             raise BadOption(f"{name}: not a report: nested too deeply") from None
         if plot_axes:
             data = choose_plot_axes(data, plot_axes)
-        loaded = Report.from_json(data, name)
+        loaded = from_json(data, name)
         try:
             text = OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded)
         except Exception as e:  # noqa: BLE001 - a crafted report that from_json let by
@@ -52,7 +52,7 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
                             f"{e})") from None
         out.write(text)
         if plots_dir is not None:
-            _write_plots(loaded.to_json(), plots_dir)
+            _write_plots(to_json(loaded), plots_dir)
         return EXIT_OK
 
     return at_the_boundary(_writing(work))
@@ -182,6 +182,7 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
 
         from mmode.pipeline.analysis import Options, analyze as run
         from mmode.report.formats import OutputFormat
+        from mmode.report.document import to_json
         from mmode.spec.reader import STDIN_NAME, load_spec, parse_spec_text, read_spec_stdin
 
         if str(spec) == "-":
@@ -203,10 +204,10 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
                           pictures=samples or output_format == "html" or plots_dir is not None)
         report = run(mechanism, options)
         if plot_axes:
-            report.mechanism = choose_plot_axes(report.to_json(), plot_axes)["mechanism"]
+            report.mechanism = choose_plot_axes(to_json(report), plot_axes)["mechanism"]
         out.write(OutputFormat(output_format).formatter(out, wide, keep_dir).format(report))
         if plots_dir is not None:
-            _write_plots(report.to_json(), plots_dir)
+            _write_plots(to_json(report), plots_dir)
         if report.status == "failed":  # a Singular step failed: what finished is written
             say(report.message)
             return EXIT_SINGULAR

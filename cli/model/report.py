@@ -1,12 +1,14 @@
-"""Result objects of an analysis; each knows its JSON form (schema in the README) and
-can be read back from it (``Report.from_json``: re-rendering needs no Singular)."""
+"""The report model: what an analysis found, as plain data.
+
+``Report.stored()`` is the JSON of the stored fields and ``Report.from_stored`` reads
+it back; the views derived from them (transition graph, operation modes, joint
+angles, ...) are computed in the report layer (``mmode.report.document``), which also
+validates a report read from a file.  Nothing here imports a stage or a formatter."""
 
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, fields
 
-from mmode.report.derived import angle_pairs, joint_angles, numeric_value, real_lines, transition_graph
-from mmode.errors import BadOption
 
 SCHEMA_VERSION = 1
 
@@ -135,16 +137,12 @@ class Report:
     message: str | None = None
     # Steps a time limit cut off: their absence from the report means "not computed".
     not_computed: list[str] = field(default_factory=list)
-    # [cos, sin] variable pairs; None: read off the unit-circle equations c^2 + s^2 - 1
-    # that the spec adds for each declared pair (and each planar_linkage body).
-    angles: list | None = None
+    # [cos, sin] variable pairs: the spec's declared angles (and planar_linkage bodies)
+    angles: list = field(default_factory=list)
     mmode_version: str | None = None  # of the run that made a report read back from JSON
 
-    def __post_init__(self):
-        if self.angles is None:
-            self.angles = angle_pairs(self.variables, self.equations)
-
-    def to_json(self) -> dict:
+    def stored(self) -> dict:
+        """The stored fields as JSON data (no derived view)."""
         fields_ = asdict(self)
         data = {"schema_version": SCHEMA_VERSION,
                 "mmode_version": fields_.pop("mmode_version") or _version()}
@@ -152,107 +150,20 @@ class Report:
         data["angles"] = [list(pair) for pair in self.angles]
         for part in data["singular_set"]:
             part.pop("ideal", None)  # internal polynomials, shown as generators
-        for point, p in zip(data["singular_points"], self.singular_points):
+        for point in data["singular_points"]:
             # written where they say something (a generic point on a section): reports
             # without them read back to the same text
             for key in ("section", "section_planes", "second_section_agrees", "orbit_images",
                         "carried_from"):
                 if point[key] in (None, []):
                     del point[key]
-            point["numeric_values"] = [numeric_value(z) for z in p.numeric]
-            point["joint_angles"] = joint_angles(self, p)
-            for c in (point["tangent_cone"] or {}).get("components", []):
-                c["real_lines"] = real_lines(c, self.variables, p.field.degree, p.real)
-        data["transition_graph"] = transition_graph(self)
-        from mmode.stages.rotations import (operation_modes, point_images, rotation_groups,
-                                singular_configurations)
-        groups = rotation_groups(self)
-        if groups or "rotations" in data["mechanism"]:
-            data["mechanism"]["rotations"] = groups
-        data["operation_modes"] = operation_modes(self)
-        for point, images in zip(data["singular_points"], point_images(self)):
-            point["images"] = images
-        data["singular_configurations"] = singular_configurations(self)
         return data
 
     @classmethod
-    def from_json(cls, data: dict, name: str = "the report") -> "Report":
-        """The Report a JSON report (``to_json``) was made from; keys derived from the
-        others (transition_graph, numeric_values, ...) are recomputed, not read."""
-        if not isinstance(data, dict) or "schema_version" not in data or "modes" not in data:
-            raise BadOption(f"{name}: not an mmode analysis report (no schema_version)")
-        if data["schema_version"] != SCHEMA_VERSION:
-            raise BadOption(f"{name}: schema_version {data['schema_version']!r}, this "
-                            f"mmode reads version {SCHEMA_VERSION}")
-        bad = _foreign_text(data)
-        if bad:
-            raise BadOption(f"{name}: not an mmode analysis report: {bad} holds characters "
-                            "mmode never writes there")
-        bad = _foreign_shape(data)
-        if bad:
-            raise BadOption(f"{name}: not a complete mmode analysis report ({bad}: not a "
-                            "list of text of the length mmode writes)")
-        try:
-            report = _report_from(data)
-            report.to_json()  # the derived keys (transition graph, angles) must compute
-            return report
-        except (KeyError, TypeError, ValueError, AttributeError, IndexError,
-                RecursionError) as e:
-            raise BadOption(f"{name}: not a complete mmode analysis report "
-                            f"({type(e).__name__}: {e})") from None
-
-
-# Text a person typed into the spec: escaped by every formatter where it is printed.
-_FREE_TEXT = {("mechanism", "name"), ("mechanism", "source"), ("mechanism", "description"),
-              ("mechanism", "file"), ("message",), ("not_computed",), ("singular", "path")}
-# What no value mmode computes contains: markup (<, &, `, |), and what would drive a
-# terminal (controls, bidi and other invisible characters: str.isprintable).
-_MARKUP = set("<&`|")
-
-
-def _foreign_text(data, path=()) -> str | None:
-    """The key path of the first string a report made by mmode could not hold (a
-    crafted RESULT.json is data from anywhere), or None."""
-    if isinstance(data, dict):
-        for k, v in data.items():
-            if not isinstance(k, str) or not k.isprintable() or _MARKUP & set(k):
-                return ".".join(map(str, path + (k,)))
-            found = _foreign_text(v, path + (k,))
-            if found:
-                return found
-    elif isinstance(data, list):
-        for i, v in enumerate(data):
-            found = _foreign_text(v, path + (i,))
-            if found:
-                return found
-    elif isinstance(data, str):
-        keys = tuple(k for k in path if isinstance(k, str))
-        if keys[:2] in _FREE_TEXT or keys[:1] in _FREE_TEXT:
-            return None  # the formatters escape it
-        if not data.isprintable() or _MARKUP & set(data):
-            return ".".join(map(str, path))
-    return None
-
-
-def _foreign_shape(data: dict) -> str | None:
-    """The first of the lists every report has that is not a list of text of the right
-    length (a crafted report formatted character by character otherwise)."""
-    def texts(value, length=None):
-        return isinstance(value, list) and all(isinstance(v, str) for v in value) and \
-            (length is None or len(value) == length)
-    variables = data.get("variables")
-    if not texts(variables):
-        return "variables"
-    for k, mode in enumerate(data.get("modes") or []):
-        if not isinstance(mode, dict) or not texts(mode.get("generators")):
-            return f"modes.{k}.generators"
-    for k, point in enumerate(data.get("singular_points") or []):
-        if not isinstance(point, dict):
-            return f"singular_points.{k}"
-        for key in ("coordinates", "numeric"):
-            if not texts(point.get(key), len(variables)):
-                return f"singular_points.{k}.{key}"
-    return None
+    def from_stored(cls, data: dict) -> "Report":
+        """The Report whose ``stored()`` is ``data`` (keys of derived views ignored).
+        Unchecked: ``mmode.report.document.from_json`` validates untrusted data first."""
+        return _report_from(data)
 
 
 def _known(cls, data: dict) -> dict:
@@ -291,7 +202,7 @@ def _report_from(data: dict) -> Report:
                       for s in data["singular_set"]],
         singular_points=[_point_from(p) for p in data["singular_points"]],
         mmode_version=data.get("mmode_version"),
-        angles=[tuple(a) for a in data["angles"]] if "angles" in data else None)
+        angles=[tuple(a) for a in data["angles"]])
     return Report(**report)
 
 

@@ -1,6 +1,6 @@
 """Values derived from a report's records rather than stored in them: the joint angles,
 the numeric coordinates as numbers, the real lines of a tangent cone, the variables a
-mode fixes, the mode-transition graph.  ``Report.to_json`` writes them into
+mode fixes, the mode-transition graph.  ``document.to_json`` writes them into
 the JSON, and reading a report back recomputes them."""
 
 from __future__ import annotations
@@ -12,19 +12,6 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from mmode.model.report import Report, SingularPoint
-
-
-_UNIT_CIRCLE = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)\^2 \+ ([A-Za-z][A-Za-z0-9_]*)\^2 - 1$")
-
-
-def angle_pairs(variables, equations) -> list[tuple[str, str]]:
-    """The (cos, sin) pairs of the equations ``c^2 + s^2 - 1`` (as the spec writes them)."""
-    pairs = []
-    for eq in equations:
-        m = _UNIT_CIRCLE.match(eq)
-        if m and m.group(1) in variables and m.group(2) in variables:
-            pairs.append((m.group(1), m.group(2)))
-    return pairs
 
 
 def angle_name(pair) -> str:

@@ -8,6 +8,7 @@ import json
 from enum import Enum
 
 from mmode.model.report import Report
+from mmode.report.document import to_json
 
 
 class Formatter:
@@ -22,7 +23,7 @@ class JsonFormatter(Formatter):
         # ensure_ascii escapes every character outside printable ASCII (C0, DEL, C1,
         # bidi, zero-width, lone surrogates) as \uXXXX: the output cannot drive a
         # terminal, and the values stay the user's exact text once parsed.
-        return json.dumps(report.to_json(), indent=2, ensure_ascii=True) + "\n"
+        return json.dumps(to_json(report), indent=2, ensure_ascii=True) + "\n"
 
 
 class OutputFormat(str, Enum):

@@ -37,6 +37,7 @@ from mmode.report.derived import angle_name, joint_angles
 from mmode.report.escaping import printable
 from mmode.report.formats import Formatter
 from mmode.model.report import Report
+from mmode.report.document import to_json
 from mmode.report.wording import GLOSSARY, _real_lines_words, carried_words, held_constant, summary
 
 SCRIPTS_HINT = ("The JSON report does not keep the Singular scripts: run `mmode analyze "
@@ -135,7 +136,7 @@ class HtmlFormatter(Formatter):
         self.scripts_dir = scripts_dir
 
     def format(self, report: Report) -> str:
-        data = report.to_json()
+        data = to_json(report)
         figures = draw_figures(data)
         figures = dict(figures,
                        modes=figures["modes"] and svg_data_uri(figures["modes"]),

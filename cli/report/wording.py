@@ -6,7 +6,7 @@ from __future__ import annotations
 from mmode.report.derived import angle_name, transition_graph
 from mmode.report.escaping import printable
 from mmode.model.report import Report
-from mmode.stages.rotations import (operation_modes, part_classes, rotation_groups,
+from mmode.report.operation_modes import (operation_modes, part_classes, rotation_groups,
                         singular_configurations)
 
 

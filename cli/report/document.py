@@ -1,0 +1,114 @@
+"""A report as the JSON document mmode writes (schema in docs/report.md), and the one
+reader of such a document: the stored fields (``Report.stored``) with the views
+derived from them (transition graph, joint angles, numeric values, real lines,
+operation modes, point images), and ``from_json``, which validates untrusted data
+before it becomes a Report (re-rendering needs no Singular)."""
+
+from __future__ import annotations
+
+from mmode.errors import BadOption
+from mmode.model.report import SCHEMA_VERSION, Report
+from mmode.report.derived import joint_angles, numeric_value, real_lines, transition_graph
+from mmode.report.operation_modes import (operation_modes, point_images, rotation_groups,
+                                          singular_configurations)
+
+
+def to_json(report: Report) -> dict:
+    """The JSON report: the stored fields and the views derived from them."""
+    data = report.stored()
+    for point, p in zip(data["singular_points"], report.singular_points):
+        point["numeric_values"] = [numeric_value(z) for z in p.numeric]
+        point["joint_angles"] = joint_angles(report, p)
+        for c in (point["tangent_cone"] or {}).get("components", []):
+            c["real_lines"] = real_lines(c, report.variables, p.field.degree, p.real)
+    data["transition_graph"] = transition_graph(report)
+    groups = rotation_groups(report)
+    if groups or "rotations" in data["mechanism"]:
+        data["mechanism"]["rotations"] = groups
+    data["operation_modes"] = operation_modes(report)
+    for point, images in zip(data["singular_points"], point_images(report)):
+        point["images"] = images
+    data["singular_configurations"] = singular_configurations(report)
+    return data
+
+
+def from_json(data, name: str = "the report") -> Report:
+    """The Report a JSON report (``to_json``) was made from; the derived keys
+    (transition_graph, numeric_values, ...) are recomputed, not read.  Anything that is
+    not such a report is a BadOption naming ``name``."""
+    if not isinstance(data, dict) or "schema_version" not in data or "modes" not in data:
+        raise BadOption(f"{name}: not an mmode analysis report (no schema_version)")
+    if data["schema_version"] != SCHEMA_VERSION:
+        raise BadOption(f"{name}: schema_version {data['schema_version']!r}, this "
+                        f"mmode reads version {SCHEMA_VERSION}")
+    bad = _foreign_text(data)
+    if bad:
+        raise BadOption(f"{name}: not an mmode analysis report: {bad} holds characters "
+                        "mmode never writes there")
+    bad = _foreign_shape(data)
+    if bad:
+        raise BadOption(f"{name}: not a complete mmode analysis report ({bad}: not a "
+                        "list of text of the length mmode writes)")
+    try:
+        report = Report.from_stored(data)
+        to_json(report)  # the derived keys (transition graph, angles) must compute
+        return report
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError,
+            RecursionError) as e:
+        raise BadOption(f"{name}: not a complete mmode analysis report "
+                        f"({type(e).__name__}: {e})") from None
+
+
+# Text a person typed into the spec: escaped by every formatter where it is printed.
+_FREE_TEXT = {("mechanism", "name"), ("mechanism", "source"), ("mechanism", "description"),
+              ("mechanism", "file"), ("message",), ("not_computed",), ("singular", "path")}
+# What no value mmode computes contains: markup (<, &, `, |), and what would drive a
+# terminal (controls, bidi and other invisible characters: str.isprintable).
+_MARKUP = set("<&`|")
+
+
+def _foreign_text(data, path=()) -> str | None:
+    """The key path of the first string a report made by mmode could not hold (a
+    crafted RESULT.json is data from anywhere), or None."""
+    if isinstance(data, dict):
+        for k, v in data.items():
+            if not isinstance(k, str) or not k.isprintable() or _MARKUP & set(k):
+                return ".".join(map(str, path + (k,)))
+            found = _foreign_text(v, path + (k,))
+            if found:
+                return found
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            found = _foreign_text(v, path + (i,))
+            if found:
+                return found
+    elif isinstance(data, str):
+        keys = tuple(k for k in path if isinstance(k, str))
+        if keys[:2] in _FREE_TEXT or keys[:1] in _FREE_TEXT:
+            return None  # the formatters escape it
+        if not data.isprintable() or _MARKUP & set(data):
+            return ".".join(map(str, path))
+    return None
+
+
+def _foreign_shape(data: dict) -> str | None:
+    """The first of the lists every report has that is not a list of text of the right
+    length (a crafted report formatted character by character otherwise)."""
+    def texts(value, length=None):
+        return isinstance(value, list) and all(isinstance(v, str) for v in value) and \
+            (length is None or len(value) == length)
+    variables = data.get("variables")
+    if not texts(variables):
+        return "variables"
+    for k, mode in enumerate(data.get("modes") or []):
+        if not isinstance(mode, dict) or not texts(mode.get("generators")):
+            return f"modes.{k}.generators"
+    for k, point in enumerate(data.get("singular_points") or []):
+        if not isinstance(point, dict):
+            return f"singular_points.{k}"
+        for key in ("coordinates", "numeric"):
+            if not texts(point.get(key), len(variables)):
+                return f"singular_points.{k}.{key}"
+    return None
+
+
