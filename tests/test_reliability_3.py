@@ -3,6 +3,7 @@ data, children given their paths after '--', a batch that loses nothing, a cache
 cannot decide a verdict, Singular's output and processes under control."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -98,3 +99,82 @@ def test_specs_named_like_options_or_stdin_are_analysed_as_files(tmp_path):
     assert done.returncode == 0, done.stdout + done.stderr
     rows = {r["spec"]: (r["status"], r["summary"]["modes"]) for r in json.loads(done.stdout)["results"]}
     assert rows == {name: ("ok", 3) for name in names}
+
+
+# -- 4. a batch loses nothing -------------------------------------------------------------
+
+SLIDER_CRANK = ROOT / "mechanisms" / "slider-crank.yaml"
+
+
+@pytest.fixture
+def unwritable_folder(tmp_path):
+    """(folder, the error a write there gets): a full tmpfs where the tests may mount one
+    (root), else a read-only folder (as root a mode does not stop writes)."""
+    folder = tmp_path / "full"
+    folder.mkdir()
+    mounted = os.geteuid() == 0 and subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(folder)],
+        capture_output=True).returncode == 0
+    if mounted:
+        try:
+            fd = os.open(folder / "filler", os.O_WRONLY | os.O_CREAT)
+            try:  # every block taken
+                while os.write(fd, b"\0" * 4096):
+                    pass
+            except OSError:
+                pass
+            os.close(fd)
+            yield folder, "No space left on device"
+        finally:
+            subprocess.run(["umount", "-l", str(folder)], check=True)
+    elif os.geteuid() == 0:
+        pytest.skip("root cannot mount a tmpfs here: no folder it cannot write")
+    else:
+        folder.chmod(0o555)
+        yield folder, "Permission denied"
+        folder.chmod(0o755)
+
+
+def leftovers(folder):
+    return sorted(p.name for p in folder.rglob("*") if p.is_file() and p.name != "filler")
+
+
+@pytest.mark.singular
+def test_reports_that_cannot_be_written_fail_their_spec_only(tmp_path, unwritable_folder):
+    out, why = unwritable_folder
+    junit = tmp_path / "junit.xml"
+    done = mmode("batch", "--no-cache", "-q", "--out", out, "--junit", junit,
+                 FOUR_BAR, SLIDER_CRANK)
+    assert done.returncode == 2, done.stderr
+    lines = done.stdout.splitlines()
+    # both specs analysed and shown, each with the file it could not write
+    assert lines[2].split()[-2:] == ["s", "write-failed"] and lines[2].split()[-7] == "3"
+    for spec in (FOUR_BAR, SLIDER_CRANK):
+        assert f"{spec}: cannot write {out / (spec.stem + '.json')}: {why}" in lines
+    assert lines[-1] == "0 of 2 ok"
+    xml = junit.read_text()
+    assert 'errors="2"' in xml and xml.count('type="write-failed"') == 2
+    assert leftovers(out) == []  # no temporary file left behind
+
+
+@pytest.mark.singular
+def test_a_cache_that_cannot_be_written_warns_once_and_the_check_decides(unwritable_folder):
+    cache, why = unwritable_folder
+    done = mmode("check", "-q", "--cache-dir", cache, FOUR_BAR, SLIDER_CRANK)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout.splitlines()[-1] == "2 of 2 ok"
+    warning, = done.stderr.splitlines()
+    assert warning.startswith(f"mmode: warning: cannot write the cache entry {cache}/")
+    assert warning.endswith(f".json: {why} (results are not cached)")
+    assert leftovers(cache) == []
+
+
+@pytest.mark.singular
+def test_a_spec_of_a_240_character_name_is_written_to_out(tmp_path):
+    spec = tmp_path / ("a" * 240 + ".yaml")  # legal: NAME_MAX is 255
+    spec.write_text(FOUR_BAR.read_text())
+    out = tmp_path / "out"
+    done = mmode("batch", "--no-cache", "-q", "--out", out, spec)
+    assert done.returncode == 0, done.stderr
+    assert len(json.loads((out / ("a" * 240 + ".json")).read_text())["modes"]) == 3
+    assert [p.name for p in out.iterdir()] == ["a" * 240 + ".json"]

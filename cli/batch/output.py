@@ -105,8 +105,13 @@ class Progress:
         self.tty = self.stream.isatty()
         self.start = time.monotonic()
         self.failed = self.cached = 0
+        self.warned = False
 
     def __call__(self, result: SpecResult, done: int, total: int) -> None:
+        if result.warnings and not self.warned:  # not progress: said even when quiet
+            self.warned = True  # once: a full cache fails every spec the same way
+            self.stream.write(("\n" if self.tty and not self.quiet and done > 1 else "")
+                              + f"mmode: warning: {printable(result.warnings[0])}\n")
         if self.quiet:
             return
         self.failed += result.status != "ok"

@@ -63,6 +63,8 @@ class SpecResult:
     message: str = ""
     cached: bool = False
     mismatches: list[Mismatch] = field(default_factory=list)
+    # said once per batch on stderr, not a failure of the spec (e.g. a cache not written)
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def name(self) -> str:
@@ -73,7 +75,8 @@ class SpecResult:
                 "exit_code": self.exit_code, "seconds": round(self.seconds, 3),
                 "cached": self.cached, "message": self.message,
                 "mismatches": [m.to_json() for m in self.mismatches],
-                "summary": summary_of(self.report) if self.report else None}
+                "summary": summary_of(self.report) if self.report else None,
+                **({"warnings": self.warnings} if self.warnings else {})}
 
 
 def summary_of(report: dict) -> dict:
@@ -185,15 +188,33 @@ def complete(report: dict | None) -> bool:
                    for i in p.get("intersection_multiplicities") or [])
 
 
+# The part of a file's name its temporary twin keeps: with mkstemp's 8 characters and
+# the dots, at most 78 bytes, within NAME_MAX (255) whatever the name's length.
+TEMPORARY_STEM = 64
+
+
 def write_atomically(path: Path, text: str) -> None:
     """Write text to path through a temporary file beside it, with the mode a plain
-    open() would give (mkstemp's is 0600: a report others could not read)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.fchmod(fd, 0o666 & ~_UMASK)
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    open() would give (mkstemp's is 0600: a report others could not read).  An OSError
+    names ``path`` (ENOSPC at a write names no file of its own); the temporary file is
+    removed whatever fails."""
+    path = Path(path)
+    stem = path.name.encode()[:TEMPORARY_STEM].decode(errors="ignore")
+    tmp = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{stem}.", suffix=".tmp")
+        with os.fdopen(fd, "w") as f:
+            os.fchmod(f.fileno(), 0o666 & ~_UMASK)
+            f.write(text)
+        os.replace(tmp, path)
+    except OSError as e:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+        raise OSError(e.errno, e.strerror or str(e), str(path)) from None
 
 
 
@@ -297,14 +318,31 @@ def analyse_one(spec: Path, options: BatchOptions, *, cores: int, memory: str | 
     else:
         result = _run_child(spec, options, cores, memory, limit, on_start)
         if key and result.status == "ok" and complete(result.report):
-            write_atomically(options.cache_dir / key[:2] / f"{key}.json",
-                              json.dumps(result.report, sort_keys=True))
+            try:  # best effort: a cache that cannot be written only costs a rerun
+                write_atomically(options.cache_dir / key[:2] / f"{key}.json",
+                                 json.dumps(result.report, sort_keys=True))
+            except OSError as e:
+                result.warnings.append(f"cannot write the cache entry {e.filename}: "
+                                       f"{e.strerror} (results are not cached)")
     if result.cached:  # the same analysis, first made from a file of another name
         result.report.setdefault("mechanism", {})["file"] = str(spec)
+    if options.check:
+        result = _check(result, expected)
     if options.out_dir and result.report is not None:
-        write_atomically(options.out_dir / f"{spec.stem}.json",
-                          json.dumps(result.report, indent=2, sort_keys=True) + "\n")
-    return _check(result, expected) if options.check else result
+        try:
+            write_atomically(options.out_dir / f"{spec.stem}.json",
+                             json.dumps(result.report, indent=2, sort_keys=True) + "\n")
+        except OSError as e:  # this spec's failure; the batch goes on
+            _failed_write(result, f"cannot write {e.filename}: {e.strerror}")
+    return result
+
+
+def _failed_write(result: SpecResult, message: str) -> None:
+    """A report not written to --out: the spec fails as bad input (as analyze's unwritable
+    output does), unless it failed more severely already; the message says which file."""
+    result.message = "; ".join(m for m in (result.message, message) if m)
+    if _severity(EXIT_BAD_INPUT) > _severity(result.exit_code):
+        result.status, result.exit_code = "write-failed", EXIT_BAD_INPUT
 
 
 def run_batch(specs: list[Path], options: BatchOptions,
