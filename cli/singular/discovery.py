@@ -27,14 +27,19 @@ class Singular:
     deadline: float | None = None
 
 
-def cpu_count() -> int:
-    """The cores this process may use (all of them where affinity is unknown), or
-    its share $MMODE_CORES when a batch runs several analyses at once."""
+def cpu_count(requested: int | None = None) -> int:
+    """How many Singular processes may run at once: ``requested`` (``--cores N``) if
+    given, else $MMODE_CORES (a batch's share of the machine for each analysis), else
+    the cores this process may use (all of them where affinity is unknown).  Read once,
+    where the options are made (the CLI): a stage reads ``Options.cores``.  A request
+    above the machine's count is kept (it decides only how many run at once)."""
+    if requested is not None and requested > 0:
+        return requested
     try:
         cores = len(os.sched_getaffinity(0))
     except AttributeError:  # macOS
         cores = os.cpu_count() or 1
-    share = os.environ.get("MMODE_CORES", "")
+    share = os.environ.get("MMODE_CORES", "").strip()
     return max(1, min(cores, int(share))) if share.isdigit() and int(share) > 0 else cores
 
 

@@ -21,7 +21,6 @@ from mmode.stages import local as local_stage  # its formulations and script, as
 from mmode.stages.formulations import race
 from mmode.stages.intersections import read_pair, route_note
 from mmode.stages.local import point_context, point_values
-from mmode.singular import cpu_count
 
 CONFIRM_SECONDS = 60.0  # the bound of the exact confirmation of a modular value
 
@@ -43,7 +42,7 @@ def confirm_multiplicities(ctx: Context, dec: Decomposition, points: Points,
         if facts is None or not facts.deferred:
             continue
         try:
-            out[k] = _confirm(ctx, dec, points.orbits[k], facts, number, forms)
+            out[k] = _confirm(ctx, dec, points.orbits[k], facts, number, forms, k + 1)
         except Stopped as s:
             out[k] = s.output
             raise Stopped(s.cause, Confirmations(frozen_map(out)),
@@ -63,7 +62,7 @@ def _left(points: Points, local: LocalResults, orbits: list[int]) -> list[str]:
 
 
 def _confirm(ctx: Context, dec: Decomposition, orbit: Orbit, facts: PointLocal, number: int,
-             forms: list[dict]) -> dict:
+             forms: list[dict], seed: int) -> dict:
     todo = [im for im in facts.intersections if tuple(im.modes) in facts.deferred]
     pairs = [tuple(im.modes) for im in todo]
     dims = {m.id: m.dimension for m in dec.modes}
@@ -72,7 +71,8 @@ def _confirm(ctx: Context, dec: Decomposition, orbit: Orbit, facts: PointLocal, 
     def delta_adic_run(label: str, modular: list, timeout: float):
         step = ctx.log.next_step(f"{label}{number}")
         # The point's tangent cone is known already: only the pairs are computed.
-        point = point_context(ctx, orbit, "confirm", modular=modular, pairs_only=True)
+        point = point_context(ctx, orbit, "confirm", number=seed, modular=modular,
+                              pairs_only=True)
         runs = [(name, lambda form=form, name=name: local_stage.local_script(
                     ctx, dec, name, pairs, [dict(point, formulation=form)]))
                 for k, form in enumerate(forms)
@@ -81,7 +81,7 @@ def _confirm(ctx: Context, dec: Decomposition, orbit: Orbit, facts: PointLocal, 
         try:
             k, outcome = race(ctx.options.runner.run, ctx.options.singular, runs,
                               timeout=timeout, keep_dir=ctx.options.keep_dir, stop=stop,
-                              together=cpu_count())
+                              together=ctx.options.cores)
         finally:
             stop.set()
         if isinstance(outcome, BaseException):

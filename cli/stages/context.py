@@ -18,9 +18,11 @@ from pathlib import Path
 
 from mmode.version import __version__
 from mmode.errors import ResourceLimit, SingularFailed
-from mmode.algebra.polynomials import ExprError, Poly, format_poly, parse_ideal, to_singular
+from mmode.algebra.polynomials import ExprError, Poly, format_poly, to_singular
+from mmode.algebra.expressions import parse_ideal
 from mmode.singular.render import render_script
-from mmode.singular import LIVE, RunResult, Runner, Singular, Values, command, values_of, version_text
+from mmode.singular import (LIVE, RunResult, Runner, Singular, Values, command, cpu_count,
+                            values_of, version_text)
 from mmode.spec.reader import Mechanism
 
 
@@ -34,6 +36,11 @@ class Options:
     multiplicity: str = "auto"  # "delta-adic" or "modular": that route everywhere (cross-checks)
     pictures: bool = False  # sample the modes' real points for the plots (a stage of its own)
     runner: Runner = LIVE  # how Singular runs: live, or a replay of recorded output (tests)
+    # The Singular processes that may run at once: --cores / $MMODE_CORES, resolved once
+    # where the options are made (this default: the machine's, for library callers).
+    # It decides how fast, never what is reported: no stage reads the machine's count,
+    # and nothing a script computes depends on it (batches and seeds do not).
+    cores: int = field(default_factory=cpu_count)
 
 
 @dataclass

@@ -10,10 +10,11 @@ from __future__ import annotations
 import threading
 import time
 
-from mmode.errors import ResourceLimit, SingularTimeout
+from mmode.errors import MmodeError, ResourceLimit, SingularFailed, SingularTimeout
 from mmode.stages.records import Decomposition
 from mmode.algebra.polynomials import Poly, format_poly, to_singular
 from mmode.singular import RunResult
+from mmode.singular import Cancelled
 
 SLICE_SECONDS = 0.5  # a formulation's head start before the next one joins the race
 
@@ -186,6 +187,14 @@ def race(run, singular, runs: list, *, timeout: float, keep_dir, stop: threading
         if limited:
             k = max(limited, key=lambda t: len(outcomes[t].values))
             return k, outcomes[k]
+        failed = [k for k, r in outcomes.items() if isinstance(r, MmodeError)]
+        if failed:
+            return failed[0], outcomes[failed[0]]
+        if all(isinstance(r, Cancelled) for r in outcomes.values()) and not stop.is_set():
+            # every run was cancelled though the caller is still waiting (a replay
+            # whose recording has none of these steps): a failed step, not a crash
+            return 0, SingularFailed(runs[0][0], "every run of the race was cancelled, "
+                                     "none finished")
         return 0, outcomes[0]
     finally:
         inner.set()

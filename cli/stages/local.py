@@ -31,10 +31,14 @@ from mmode.stages.points import poly_in_a
 from mmode.algebra.polynomials import to_singular
 from mmode.model.report import Component, TangentCone
 from mmode.stages.point_runs import run_point_batches
-from mmode.singular import cpu_count
+from mmode.singular import cpu_count  # noqa: F401 - unused: tests that still patch it
 from mmode.stages.symmetry import carried_note, carried_orbits, carry_values
 
-BATCH_POINTS = 4  # beyond this many orbits per core, each orbit runs on its own
+BATCH_POINTS = 4  # beyond this many orbits per batch, each orbit runs on its own
+# The orbits are shared among this many batches, whatever the machine: which orbits
+# share a process is in the step names (the report's runs) and must not depend on the
+# core count (--cores decides only how many batches run at once).
+BATCHES = 2
 
 
 @dataclass
@@ -112,7 +116,8 @@ def analyse_points(ctx: Context, dec: Decomposition, points: Points,
     if not orbits:
         return LocalResults()
     pairs = mode_pairs(dec)
-    contexts = [point_context(ctx, orbit, ctx.options.multiplicity) for orbit in orbits]
+    contexts = [point_context(ctx, orbit, ctx.options.multiplicity, number=k + 1)
+                for k, orbit in enumerate(orbits)]
     forms = local_formulations(ctx, dec, gens)
     found = _Found()
     carried = carried_orbits(dec, points, images, ctx.mechanism.variables)
@@ -232,7 +237,7 @@ def _run_points(ctx: Context, dec: Decomposition, orbits, pairs, contexts: list[
     # on its own: every formulation stalls at some point, and in a batch one stalled
     # point held back all the others (measured: no formulation finished a batch of 39
     # in 300 s, where each point took under 0.5 s in one of them).
-    workers = min(len(indices), cpu_count())  # 0 when there are no points: no run
+    workers = min(len(indices), BATCHES)  # 0 when there are no points: no run
     if len(indices) > BATCH_POINTS * workers:
         workers = len(indices)
     batches = [indices[b::workers] for b in range(workers)]
@@ -273,11 +278,13 @@ def local_script(ctx: Context, dec: Decomposition, step: str, pairs, points: lis
         input_radical=bool(dec.radical), form=points[0]["formulation"])
 
 
-def point_context(ctx: Context, orbit: Orbit, route: str = "auto", *,
+def point_context(ctx: Context, orbit: Orbit, route: str = "auto", *, number: int = 1,
                   modular: list = (), pairs_only: bool = False) -> dict:
     """What local.sing.j2 needs of one point (see render.py); the formulation is
     added per run.  ``route``: --multiplicity; "confirm" for the delta-adic basis of
-    the deferred pairs (confirm.py)."""
+    the deferred pairs (confirm.py).  ``number``: the orbit's (1-based, in
+    Points.orbits), the seed of its random choices in every run and stage (the
+    stages pass it; the default 1 is for a caller of one orbit, e.g. bench/run.py)."""
     # Over a number field the exact delta-adic basis can take minutes (Q(sqrt 3),
     # the slider-crank): auto defers it, to run it modulo two primes, then exactly;
     # --multiplicity modular does that everywhere.
@@ -288,6 +295,7 @@ def point_context(ctx: Context, orbit: Orbit, route: str = "auto", *,
             "modular": list(modular),
             "defer_delta_adic": route == "modular" or (route == "auto" and orbit.degree > 1),
             "pairs_only": pairs_only,
+            "seed": number,
             # a generic point of a part: the analysis is within its section, the
             # coordinate planes v = c (the modes' dimensions drop by their number)
             "section": [(ctx.names[k], c) for k, c in orbit.section],
@@ -329,10 +337,12 @@ def read_local(ctx: Context, dec: Decomposition, orbit: Orbit, v, pairs,
                form: dict | None) -> PointLocal:
     """One point's local analysis as local.sing.j2 printed it."""
     extra = ("a",)
-    through = tuple(m.id for m in dec.modes if v.get(f"mode.{m.id}.through") == "1")
+    # Every key a finished point prints is read strictly (a missing one is a failed
+    # step, MissingResult): none stands for a mathematical default.
+    through = tuple(m.id for m in dec.modes if v.flag(f"mode.{m.id}.through"))
     mults = {m: v.int(f"mode.{m}.multiplicity") for m in through}
     components = []
-    for k in range(1, v.int("cone.count", 0) + 1):
+    for k in range(1, v.int("cone.count") + 1):
         components.append(Component(
             ctx.show(ctx.parse(v[f"cone.{k}.gens"], extra), extra), v.int(f"cone.{k}.dim"),
             v.int(f"cone.{k}.multiplicity"), v[f"cone.{k}.embedded"] == "1",
@@ -344,8 +354,8 @@ def read_local(ctx: Context, dec: Decomposition, orbit: Orbit, v, pairs,
     results, deferred = [], []
     for i, j in pairs:
         key = f"pair.{i}.{j}"
-        if f"{key}.rees_bound" not in v:
-            continue
+        if i not in through or j not in through:
+            continue  # the script computes the pairs through the point only
         result = read_pair(v, key, i, j, dims, len(ctx.names), len(orbit.section))
         if result.method == "deferred":
             deferred.append((i, j))

@@ -11,7 +11,8 @@ import threading
 from mmode.stages.context import Context, as_values
 from mmode.errors import MmodeError, ResourceLimit
 from mmode.stages.formulations import LEAD_CAP, race, race_order
-from mmode.singular import RunResult, cpu_count
+from mmode.singular import RunResult
+from mmode.singular import cpu_count  # noqa: F401 - unused: tests that still patch it
 
 
 def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[list[int]],
@@ -38,10 +39,11 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
     if not jobs:
         return
 
+    cores = max(1, ctx.options.cores)  # how many run at once: speed only
     outcomes: list = [None] * len(jobs)
     finished = [threading.Event() for _ in jobs]
     # Cores to spare (fewer batches than cores) race formulations from the start.
-    together = max(1, cpu_count() // len(jobs))
+    together = max(1, cores // len(jobs))
     # More batches than cores, with formulations to race: the first batch of the least
     # field degree runs alone first, its formulations at once on every core (a probe);
     # the others wait for it, then lead with its winner (race_order).  Before, one
@@ -50,7 +52,7 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
     # method alone takes 4 s.
     costs = [max((degrees[k] for k in batch), default=1) if degrees else 1
              for batch, _ in jobs]
-    probing = len(jobs) > cpu_count() and len(forms) > 1
+    probing = len(jobs) > cores and len(forms) > 1
     probe = min(range(len(jobs)), key=lambda k: (costs[k], k))
     # Then the costliest first (the field degree, the index's order among equals), so
     # that the cheap ones fill the cores at the end rather than one long orbit running
@@ -84,7 +86,7 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
             place, outcome = race(options.runner.run, options.singular,
                                   [runs[p] for p in order_k], timeout=options.timeout,
                                   keep_dir=options.keep_dir, stop=cancel,
-                                  together=cpu_count() if probing and k == probe
+                                  together=cores if probing and k == probe
                                   else together, slice_seconds=slice_seconds)
             if isinstance(outcome, RunResult):
                 wins.append((order_k[place], outcome.seconds, costs[k]))
@@ -111,7 +113,7 @@ def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[
 
     # Plain threads (concurrent.futures would cost ~10 ms of imports on every run).
     threads = [threading.Thread(target=worker, args=(w == 0,), daemon=True)
-               for w in range(min(cpu_count(), len(jobs)))]
+               for w in range(min(cores, len(jobs)))]
     started = []
     try:
         for t in threads:
