@@ -16,6 +16,10 @@ Exit statuses (documented in the README):
        memory (``--memory-limit``); partial results kept, the report's status
        says which (``timeout``, ``out-of-memory``)
 5      ``mmode check``: an analysis differs from its spec's ``expected:`` block
+6      the analysis ran to its end but is incomplete: something is under
+       ``not_computed`` or a printed value is not proven (a modular value whose
+       exact confirmation did not finish); status ``incomplete``, the reasons
+       under ``not_computed``
 128+N  killed by signal N (130 Ctrl-C, 129 SIGHUP, 143 SIGTERM): no Singular is
        left running; kept scripts stay
 =====  =====================================================================
@@ -30,6 +34,7 @@ EXIT_SINGULAR = 3
 EXIT_LIMIT = 4
 EXIT_TIMEOUT = EXIT_LIMIT  # the name older code and tests use
 EXIT_MISMATCH = 5
+EXIT_INCOMPLETE = 6
 
 
 class MmodeError(Exception):

@@ -113,7 +113,45 @@ def analyze(mechanism: Mechanism, options: Options) -> Report:
     """Run every stage; on a failed step keep what finished and mark the report."""
     ctx = Context(mechanism, options)
     outs, status, message = run_stages(ctx)
-    return build_report(ctx, outs, status, message)
+    return settle_status(build_report(ctx, outs, status, message))
+
+
+INCOMPLETE = "incomplete"
+
+
+def unproven(report: Report) -> list[str]:
+    """The values the report prints that are not proven: an intersection multiplicity
+    found modulo primes whose exact confirmation did not finish (strong evidence, not
+    a proof), or one that no route computed at an isolated meeting point."""
+    out = []
+    for p in report.singular_points:
+        for im in p.intersection_multiplicities or ():
+            pair = f"V{im.modes[0]} and V{im.modes[1]} at {p.id}"
+            if im.value is not None and im.modular_primes and im.confirmed is None:
+                out.append(f"the exact intersection multiplicity of {pair} (found modulo "
+                           f"{' and '.join(map(str, im.modular_primes))}, not confirmed "
+                           "exactly)")
+            elif im.value is None and im.intersection_length > 0 \
+                    and im.method != "deferred":
+                out.append(f"the intersection multiplicity of {pair} ({im.method})")
+    return out
+
+
+def settle_status(report: Report) -> Report:
+    """``ok`` only when nothing is under not_computed and every value printed is
+    proven; else ``incomplete`` (exit status EXIT_INCOMPLETE), the reasons listed under
+    not_computed (the values not proven added there).  A run a step stopped keeps its
+    own status (timeout, out-of-memory, failed): that says more."""
+    missing = [line for line in unproven(report) if line not in report.not_computed]
+    if missing:
+        report = replace(report, not_computed=list(report.not_computed) + missing)
+    if report.status != "ok" or not report.not_computed:
+        return report
+    count = len(report.not_computed)
+    said = f"{count} thing{'s' if count > 1 else ''} not computed or not proven (see " \
+        "not_computed)"
+    return replace(report, status=INCOMPLETE,
+                   message=f"{report.message}; {said}" if report.message else said)
 
 
 def run_stages(ctx: Context, stages=STAGES) -> tuple[Outputs, str, str | None]:

@@ -108,23 +108,28 @@ def certify_real_points(ctx: Context, dec: Decomposition, facts: RealFacts) -> R
         v = ctx.log.stopped(e)
     except SingularFailed as e:  # an extra: the modes stay undecided, the report stands
         v, message = as_values({}, "realpoints"), f"the real-points certificate failed: {e.message()}"
-    cut_off = []
+    cut_off, unlucky = [], []
     for k, (_, mode) in enumerate(todo, start=1):
-        count = v.int(f"nearest.{k}.count", -1)
-        keys = [f"nearest.{k}.{m}" for m in range(1, count + 1)]
+        # the mode's last line: a run stopped before it leaves the mode undecided (the
+        # one key read leniently); the rest of a finished mode's keys strictly
         if v.get(f"nearest.{k}.done") != "1":
             cut_off.append(mode.id)  # not finished: left undecided, and said so
             continue
-        if v.get(f"nearest.{k}.generic") != "1":
-            continue  # an unlucky centre: left undecided
+        if not v.flag(f"nearest.{k}.generic"):
+            unlucky.append(mode.id)  # an unlucky centre: left undecided, and said so
+            continue
+        keys = [f"nearest.{k}.{m}" for m in range(1, v.int(f"nearest.{k}.count") + 1)]
 
-        def real_roots(key):
-            if key not in v:
+        def real_roots(key, printed=True):
+            # a nearest point's minimal polynomial is always printed; the one of its
+            # share in the singular locus only where it has one (none: no real root)
+            if not printed and key not in v:
                 return 0
             return nf.real_root_count(univariate(ctx.parse(v[key], ("T",))[0], n), deadline)
 
         try:
-            counts = [(real_roots(f"{key}.minpoly"), real_roots(f"{key}.singular_minpoly"))
+            counts = [(real_roots(f"{key}.minpoly"),
+                       real_roots(f"{key}.singular_minpoly", printed=False))
                       for key in keys]
         except TimeoutError:  # left undecided, as when the run does not finish
             cut_off.append(mode.id)
@@ -139,4 +144,8 @@ def certify_real_points(ctx: Context, dec: Decomposition, facts: RealFacts) -> R
         notes = ("whether " + ", ".join(f"V{m}" for m in cut_off) +
                  f" {'has' if len(cut_off) == 1 else 'have'} real points (the "
                  f"real-points certificate did not finish within {bound:g} s)",)
+    if unlucky:
+        notes += ("whether " + ", ".join(f"V{m}" for m in unlucky) +
+                  f" {'has' if len(unlucky) == 1 else 'have'} real points (the points "
+                  "nearest to the certificate's centre are not finitely many there)",)
     return RealFacts(frozen_map(motion), frozen_map(points), notes, message)
