@@ -5,7 +5,7 @@ import pytest
 from conftest import FIXTURES
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_BAD_INPUT, SpecError
-from mmode.algebra.polynomials import parse_polynomial
+from mmode.algebra.expressions import parse_polynomial
 from mmode.spec.reader import load_spec, parse_spec_text
 
 FOUR_BAR = """

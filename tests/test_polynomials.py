@@ -3,8 +3,8 @@ from fractions import Fraction
 
 import pytest
 
-from mmode.algebra.polynomials import (MAX_OUTPUT_CHARS, Budget, ExprError, format_poly, fraction_text,
-                               parse_ideal, parse_polynomial, to_singular)
+from mmode.algebra.expressions import parse_ideal, parse_polynomial
+from mmode.algebra.polynomials import (MAX_OUTPUT_CHARS, Budget, ExprError, format_poly, fraction_text, to_singular)
 
 V = ["x", "y"]
 

@@ -13,7 +13,7 @@ from recordings import GOLDEN, normalised, normalised_text, terminal_text
 from mmode.report.document import to_json, from_json
 from mmode.pipeline import analysis
 from mmode.errors import SingularFailed
-from mmode.report.formats import Report
+from mmode.model.report import Report
 from mmode.singular import Replay, Runner, Singular
 from mmode.spec.reader import load_spec
 

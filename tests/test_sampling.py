@@ -12,7 +12,8 @@ from mmode.pipeline import analysis
 from mmode.algebra import numeric
 from mmode.stages import sampling
 from mmode.errors import SingularTimeout
-from mmode.algebra.polynomials import Poly, parse_polynomial
+from mmode.algebra.polynomials import Poly
+from mmode.algebra.expressions import parse_polynomial
 from mmode.singular import LIVE, Runner, find_singular, run_singular
 from mmode.spec.reader import load_spec
 

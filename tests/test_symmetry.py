@@ -18,7 +18,8 @@ from mmode.pipeline import analysis
 from mmode.stages import symmetry
 from mmode.stages.records import (Decomposition, ModeFacts, OperationImages, Orbit, Part, Points,
                          frozen_map)
-from mmode.algebra.polynomials import Poly, parse_ideal
+from mmode.algebra.polynomials import Poly
+from mmode.algebra.expressions import parse_ideal
 from mmode.spec.reader import load_spec
 
 CASE = "half-turn-swapping-two-tangential-points"

@@ -8,8 +8,11 @@ import operator
 import re
 from fractions import Fraction
 
-from mmode.algebra.polynomials import (LIMITS, MAX_DEPTH, _TOKEN, Budget, ExprError, Limits, Poly,
-                          _coefficient_bits, _max_bits, _unit_cost, exact_rational)
+from mmode.algebra.polynomials import (LIMITS, MAX_DEPTH, Budget, ExprError, Limits, Poly,
+                                      coefficient_bits, exact_rational, max_bits, unit_cost)
+
+_TOKEN = re.compile(r"[ \t\r\n]*(?:(?P<num>[0-9]+(?:\.[0-9]+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
+                    r"|(?P<op>\*\*|[-+*/^()]))")
 
 
 class _Parser:
@@ -77,14 +80,14 @@ class _Parser:
         if not self.at_op(("+", "-")):
             return p
         # Summed in place: adding term after term to a new Poly each time is quadratic.
-        out, bits, cap = dict(p.terms), _max_bits(p), self.limits.coefficient_bits
+        out, bits, cap = dict(p.terms), max_bits(p), self.limits.coefficient_bits
         while self.at_op(("+", "-")):
             _, op, col = self.take()
             q = self.term(depth)
-            self.budget.spend(len(q.terms) * _unit_cost(self.nvars, bits, _max_bits(q)), col)
+            self.budget.spend(len(q.terms) * unit_cost(self.nvars, bits, max_bits(q)), col)
             for e, c in q.terms.items():
                 value = out.get(e, 0) + c if op == "+" else out.get(e, 0) - c
-                size = _coefficient_bits(value)
+                size = coefficient_bits(value)
                 if size > cap:
                     raise ExprError("a coefficient is too large", col)
                 bits = max(bits, size)
@@ -107,8 +110,8 @@ class _Parser:
             if value == 0:
                 raise ExprError("division by zero", col)
             factor = 1 / value
-            self.budget.spend(len(p.terms) * _unit_cost(self.nvars, _max_bits(p),
-                                                         _coefficient_bits(factor)), col)
+            self.budget.spend(len(p.terms) * unit_cost(self.nvars, max_bits(p),
+                                                         coefficient_bits(factor)), col)
             p = self.checked(p.scale(factor), col)
         return p
 
@@ -118,7 +121,7 @@ class _Parser:
             negative ^= self.take()[1] == "-"
         p = self.power(depth)
         if negative:
-            self.budget.spend(len(p.terms) * _unit_cost(self.nvars, 0, 0), col)
+            self.budget.spend(len(p.terms) * unit_cost(self.nvars, 0, 0), col)
             return -p
         return p
 
@@ -129,7 +132,7 @@ class _Parser:
     def checked(self, p, col):
         if self.limits.terms is not None and len(p.terms) > self.limits.terms:
             raise ExprError(f"polynomial too large (more than {self.limits.terms} terms)", col)
-        if _max_bits(p) > self.limits.coefficient_bits:
+        if max_bits(p) > self.limits.coefficient_bits:
             raise ExprError("a coefficient is too large", col)
         return p
 
@@ -138,14 +141,14 @@ class _Parser:
         if len(p.terms) == 1 == len(q.terms):  # monomials: most of Singular's output
             (e1, c1), = p.terms.items()
             (e2, c2), = q.terms.items()
-            self.budget.spend(_unit_cost(self.nvars, _coefficient_bits(c1),
-                                         _coefficient_bits(c2)), col)
+            self.budget.spend(unit_cost(self.nvars, coefficient_bits(c1),
+                                         coefficient_bits(c2)), col)
             e = tuple(map(operator.add, e1, e2))
             self.check_degree(sum(e), col)
             return self.checked(Poly(self.nvars, {e: c1 * c2}), col)
         self.check_degree(p.degree() + q.degree(), col)
         self.budget.spend(len(p.terms) * len(q.terms)
-                          * _unit_cost(self.nvars, _max_bits(p), _max_bits(q)), col)
+                          * unit_cost(self.nvars, max_bits(p), max_bits(q)), col)
         return self.checked(p * q, col)
 
     def power(self, depth):
@@ -163,10 +166,10 @@ class _Parser:
         if self.at_op(("^", "**")):
             raise ExprError("write repeated powers with parentheses", self.peek()[2])
         self.check_degree(base.degree() * k, col)
-        if _max_bits(base) * k > self.limits.coefficient_bits:
+        if max_bits(base) * k > self.limits.coefficient_bits:
             raise ExprError("a coefficient is too large", col)
         if len(base.terms) == 1:  # a monomial: no squaring needed
-            self.budget.spend(_unit_cost(self.nvars, _max_bits(base), _max_bits(base)), col)
+            self.budget.spend(unit_cost(self.nvars, max_bits(base), max_bits(base)), col)
             (e, c), = base.terms.items()
             return Poly(self.nvars, {tuple(x * k for x in e): c ** k})
         result, square = Poly.const(self.nvars, 1), base
@@ -242,7 +245,7 @@ def parse_polynomial(text: str, variables, constants: dict | None = None, *,
         except ExprError as e:
             raise ExprError(str(e), None if e.column is None else e.column + offset,
                             e.symbol) from None
-        budget.spend(len(right.terms) * _unit_cost(len(variables), 0, 0), offset)
+        budget.spend(len(right.terms) * unit_cost(len(variables), 0, 0), offset)
         p = p - right
     return p
 

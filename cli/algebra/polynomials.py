@@ -38,8 +38,6 @@ MAX_OUTPUT_CHARS = 1 << 20
 MAX_OUTPUT_COEFFICIENT_BITS = 16 * MAX_COEFFICIENT_BITS
 
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
-_TOKEN = re.compile(r"[ \t\r\n]*(?:(?P<num>[0-9]+(?:\.[0-9]+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
-                    r"|(?P<op>\*\*|[-+*/^()]))")
 
 
 class ExprError(ValueError):
@@ -87,7 +85,7 @@ class Budget:
 
     One unit is about one operation on a term with small coefficients (2 to 6
     microseconds); many variables and large coefficients cost more units, so
-    that the time of a whole budget stays bounded (see :func:`_unit_cost`), and
+    that the time of a whole budget stays bounded (see :func:`unit_cost`), and
     every operation costs one unit more for itself (a long chain of small ones).
     """
 
@@ -101,7 +99,7 @@ class Budget:
                             f"term operations{self.scope})", column)
 
 
-def _unit_cost(nvars: int, bits_a: int, bits_b: int) -> int:
+def unit_cost(nvars: int, bits_a: int, bits_b: int) -> int:
     """Units for one operation on two terms: Fraction arithmetic costs about
     (bits_a * bits_b) / 2^18 microseconds for large coefficients (gcds and
     products), and a long exponent tuple about 1 unit per 64 variables
@@ -109,12 +107,12 @@ def _unit_cost(nvars: int, bits_a: int, bits_b: int) -> int:
     return 1 + nvars // 64 + (bits_a * bits_b >> 18)
 
 
-def _coefficient_bits(c: Fraction) -> int:
+def coefficient_bits(c: Fraction) -> int:
     return max(c.numerator.bit_length(), c.denominator.bit_length())
 
 
-def _max_bits(p: "Poly") -> int:
-    return max(map(_coefficient_bits, p.terms.values()), default=0)
+def max_bits(p: "Poly") -> int:
+    return max(map(coefficient_bits, p.terms.values()), default=0)
 
 
 def _int_limit() -> int:
@@ -339,7 +337,3 @@ def to_singular(p: Poly, names) -> str:
         factors += [n if k == 1 else f"{n}^{k}" for n, k in zip(names, e) if k]
         out.append("*".join(factors))
     return "+".join(out)
-
-
-# The parser lives in its own module; these names are also reached from here.
-from mmode.algebra.expressions import parse_ideal, parse_polynomial  # noqa: E402,F401  # noqa: E402,F401  # noqa: E402,F401  # noqa: E402,F401

@@ -146,8 +146,8 @@ def code_identity() -> str:
     """A hash of mmode's own modules and templates: an edited template or stage (an
     editable install, a development loop) never gets the results of the old one."""
     digest = hashlib.sha256()
-    from mmode import templates
-    for folder in (Path(__file__).parents[1], Path(templates.__file__).parent):
+    from mmode.resources import templates_folder
+    for folder in (Path(__file__).parents[1], Path(templates_folder())):
         for path in sorted(p for p in folder.rglob("*") if p.suffix in (".py", ".j2")):
             name = path.relative_to(folder).as_posix()
             digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")

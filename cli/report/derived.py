@@ -68,7 +68,8 @@ def real_lines(component: dict, variables, field_degree: int, point_real: bool):
     if field_degree != 1:
         return None
     from mmode.algebra.numberfield import real_root_count
-    from mmode.algebra.polynomials import ExprError, parse_polynomial
+    from mmode.algebra.polynomials import ExprError
+    from mmode.algebra.expressions import parse_polynomial
     try:
         polys = [parse_polynomial(g, variables, source="singular")
                  for g in component["generators"]]
@@ -128,7 +129,8 @@ def _substitute(p, values: dict, n: int):
 def constant_values(generators, variables) -> dict:
     """The variables a mode's generators fix to a rational value (a generator
     a*v + b), by name."""
-    from mmode.algebra.polynomials import ExprError, parse_polynomial
+    from mmode.algebra.polynomials import ExprError
+    from mmode.algebra.expressions import parse_polynomial
     values = {}
     for g in generators:
         try:

@@ -28,11 +28,19 @@ def mode_colour(mode_id: int) -> str:
     return COLOURS[(int(mode_id) - 1) % len(COLOURS)]
 
 
+MATPLOTLIB_MISSING = ("the pictures need matplotlib, which is not installed here: "
+                      "pip install matplotlib (a dependency of mmode since 0.1)")
+
+
+class MissingDependency(BadOption):
+    """A package the pictures need is not installed: what to install, not a bug."""
+
+
 def _matplotlib():
     try:
         import matplotlib
     except ImportError:
-        raise BadOption("the plots need matplotlib: pip install 'mmode[plot]'") from None
+        raise MissingDependency(MATPLOTLIB_MISSING) from None
     # Names from a spec are text, never TeX: "$\sqrt{$" in a name crashed the figures.
     matplotlib.rcParams["text.parse_math"] = False
     from matplotlib.figure import Figure

@@ -1,6 +1,7 @@
-"""Formatters: one interface, one class per ``--format`` (the terminal and Markdown
-reports in terminal_report.py and markdown_report.py, their shared layout in
-text_report.py, HTML in html.py)."""
+"""The formatters' registry: one class per ``--format`` behind the interface in
+:mod:`mmode.report.interface` (the terminal and Markdown reports in terminal.py and
+markdown.py, their shared layout in text.py, HTML in html.py, JSON here).  The
+formatters are imported when chosen: a JSON run does not load Jinja."""
 
 from __future__ import annotations
 
@@ -9,13 +10,7 @@ from enum import Enum
 
 from mmode.model.report import Report
 from mmode.report.document import to_json
-
-
-class Formatter:
-    """Turns a Report into the text written to stdout."""
-
-    def format(self, report: Report) -> str:  # pragma: no cover - interface
-        raise NotImplementedError
+from mmode.report.interface import Formatter
 
 
 class JsonFormatter(Formatter):

@@ -35,7 +35,7 @@ import jinja2
 
 from mmode.report.derived import angle_name, joint_angles
 from mmode.report.escaping import printable
-from mmode.report.formats import Formatter
+from mmode.report.interface import Formatter
 from mmode.model.report import Report
 from mmode.report.document import to_json
 from mmode.report.wording import GLOSSARY, _real_lines_words, carried_words, held_constant, summary
@@ -56,9 +56,9 @@ def register_filters(env: jinja2.Environment) -> None:
 
 @lru_cache(maxsize=None)
 def html_environment() -> jinja2.Environment:
-    from mmode import templates
+    from mmode.resources import report_templates
     env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(templates.REPORT),
+        loader=jinja2.FileSystemLoader(report_templates()),
         autoescape=True,
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
@@ -75,7 +75,7 @@ def svg_data_uri(svg: str) -> str:
 
 def _why_no_figures(e: ImportError) -> str:
     return ("this mmode has no figures module" if e.name == "mmode.report.figures" else
-            f"{e} (the figures need matplotlib: pip install 'mmode[plot]')")
+            f"{e} (the pictures need matplotlib: pip install matplotlib)")
 
 
 def draw_figures(data: dict) -> dict:
@@ -85,9 +85,12 @@ def draw_figures(data: dict) -> dict:
     except ImportError as e:
         return {"modes": None, "graph": None, "linkages": [],
                 "note": f"no figures: {_why_no_figures(e)}"}
+    from mmode.report.figures import MissingDependency
     try:
         return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
                 "linkages": list(linkage_figures(data)), "note": None}
+    except MissingDependency as e:  # an installation to complete, not a bug to report
+        return {"modes": None, "graph": None, "linkages": [], "note": f"no figures: {e}"}
     except Exception as e:  # a drawing bug must not cost the analysis it would show
         return {"modes": None, "graph": None, "linkages": [],
                 "note": f"the figures could not be drawn ({type(e).__name__}: {e}); "

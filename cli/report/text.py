@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from mmode.report.derived import angle_name, joint_angles
 from mmode.report.escaping import printable
-from mmode.report.formats import Formatter
+from mmode.report.interface import Formatter
 from mmode.model.report import Report
 from mmode.report.operation_modes import operation_modes, part_classes, rotation_groups
 from mmode.report.wording import (GLOSSARY, REAL_NOTES, _real_lines_words, carried_words, held_constant,

@@ -99,9 +99,8 @@ def _bytecode_cache():
 
 
 def _templates_folder() -> str:
-    # The package's own folder (importlib.resources would cost ~9 ms of imports a run).
-    from mmode import templates
-    return templates.SINGULAR
+    from mmode.resources import singular_templates
+    return singular_templates()
 
 
 @lru_cache(maxsize=None)

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from mmode.algebra.polynomials import Budget, ExprError, Poly, format_poly, parse_polynomial
+from mmode.algebra.polynomials import Budget, ExprError, Poly, format_poly
+from mmode.algebra.expressions import parse_polynomial
 
 
 @dataclass

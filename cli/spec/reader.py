@@ -18,8 +18,8 @@ from mmode.errors import SpecError
 from mmode.spec.expected_schema import EXPECTED_SCHEMA
 from mmode.spec.drawing import Drawing, read_drawing
 from mmode.spec.linkage import linkage_drawing, loop_equations
-from mmode.algebra.polynomials import (Budget, ExprError, Poly, exact_rational, format_poly,
-                          parse_polynomial, shown)
+from mmode.algebra.polynomials import Budget, ExprError, Poly, exact_rational, format_poly, shown
+from mmode.algebra.expressions import parse_polynomial
 from mmode.spec.schema import (DRAWING_SCHEMA, MAX_EQUATIONS, MAX_VARIABLES, SPEC_SCHEMA, Validator,
                           schema_json)
 from mmode.spec.yamlmarks import MAX_YAML_DEPTH, MAX_YAML_NODES, Locator, compose, place, plain_data
