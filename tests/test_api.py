@@ -66,3 +66,18 @@ def test_import_mmode_is_cheap_and_the_api_is_lazy():
                        timeout=60)
     assert r.stdout.split() == ["False", mmode.__version__]
     assert mmode.analyze is mmode.api.analyze
+
+
+def test_without_matplotlib_the_page_says_what_to_install():
+    # an installation to complete, not a bug to report (matplotlib is a dependency,
+    # but a user's environment may still lack it)
+    report = ROOT / "tests" / "golden" / "planes-meeting-in-a-line" / "recorded" / "report.json"
+    code = ("import sys; sys.modules['matplotlib'] = None; "
+            f"sys.argv = ['mmode', 'report', {str(report)!r}, '--format', 'html']; "
+            "from mmode.entry import main; main()")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert ("no figures: the pictures need matplotlib, which is not installed here: "
+            "pip install matplotlib") in r.stdout
+    assert "please report" not in r.stdout
