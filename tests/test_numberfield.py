@@ -74,3 +74,64 @@ def test_roots_are_found():
     assert [real for _, real in roots].count(True) == 2
     for z, _ in roots:
         assert abs(z ** 8 - 2) < 1e-9
+
+
+# Exact realness (issue 22): which roots are real is decided by Sturm sequences with
+# rational bisection, never by the smallest |imag| of a numeric root.
+
+def test_real_roots_are_isolated_in_disjoint_rational_intervals():
+    from fractions import Fraction as F
+    from mmode.algebra.numberfield import isolate_real_roots
+    # x^3 - 3x + 1: three real roots 2cos(2pi k/9 ...) near -1.879, 0.347, 1.532
+    intervals = isolate_real_roots([1, -3, 0, 1])
+    assert len(intervals) == 3
+    for (a, b), root in zip(intervals, (-1.8793852415718, 0.3472963553339, 1.5320888862380)):
+        assert isinstance(a, F) and isinstance(b, F) and a < root <= b
+    assert all(b1 <= a2 for (_, b1), (a2, _) in zip(intervals, intervals[1:]))
+    # x^2 + 1 has none; x - 1/2 has the rational one
+    assert isolate_real_roots([1, 0, 1]) == []
+    (a, b), = isolate_real_roots([F(-1, 2), 1])
+    assert a < F(1, 2) <= b
+
+
+def test_a_nearly_real_pair_is_not_called_real_and_close_real_roots_are_kept():
+    """(x^2 + 10^-24)(x - 1)(x - 1 - 10^-20): two real roots 10^-20 apart and a pair
+    10^-12 off the axis.  Chosen by the smallest |imag| of Aberth's roots, the pair
+    (|imag| 1e-12) would pass for real and the close real roots (numerically one
+    double root) for non-real."""
+    from fractions import Fraction as F
+    from mmode.algebra.numberfield import isolate_real_roots, roots_with_realness
+    e, d = F(1, 10**24), F(1, 10**20)
+    # expand (x^2 + e)(x^2 - (2 + d) x + (1 + d))
+    b, c = -(2 + d), 1 + d
+    p = [e * c, e * b, c + e, b, 1]
+    assert len(isolate_real_roots(p)) == 2
+    roots = roots_with_realness(p)
+    assert [real for _, real in roots] == [True, True, False, False]
+    assert [z.real for z, _ in roots[:2]] == [1.0, 1.0]
+
+
+def test_each_real_value_is_refined_inside_its_certified_interval():
+    from mmode.algebra.numberfield import roots_with_realness
+    # x^3 - 2: one real root 2^(1/3), two non-real
+    roots = roots_with_realness([-2, 0, 0, 1])
+    assert [real for _, real in roots] == [True, False, False]
+    assert roots[0][0] == complex(2 ** (1 / 3))
+
+
+def test_the_degree_2_pairing_is_by_the_exact_sign_of_the_radical():
+    """Each root comes with the sign of its radical (no 1e-9 comparison with a numeric
+    root): -sqrt first, real exactly where the discriminant is positive."""
+    from mmode.algebra.numberfield import quadratic_root_text, quadratic_roots
+    # a^2 - 2: -sqrt(2) then sqrt(2), both real
+    (k1, z1, r1), (k2, z2, r2) = quadratic_roots([-2, 0, 1])
+    assert (k1, k2, r1, r2) == (1, 0, True, True)
+    assert quadratic_root_text([-2, 0, 1], k1) == "-sqrt(2)" and z1.real < 0 < z2.real
+    # a^2 + 2: -i*sqrt(2) first, neither real
+    (k1, z1, r1), (k2, z2, r2) = quadratic_roots([2, 0, 1])
+    assert (r1, r2) == (False, False)
+    assert quadratic_root_text([2, 0, 1], k1) == "-i*sqrt(2)" and z1.imag < 0 < z2.imag
+    # a^2 + 10^-30 a - 10^-60... a near-zero discriminant of either sign still decides
+    from fractions import Fraction as F
+    assert all(r for _, _, r in quadratic_roots([F(-1, 10**60), 0, 1]))
+    assert not any(r for _, _, r in quadratic_roots([F(1, 10**60), 0, 1]))

@@ -109,14 +109,7 @@ def _negated_remainder(a: list[int], b: list[int]) -> list[int]:
     return _primitive([-sign * c for c in a])
 
 
-def real_root_count(p, deadline: float | None = None) -> int:
-    """Number of distinct real roots (Sturm's theorem), exact: a primitive remainder
-    sequence over the integers (over Q the coefficients' fractions took 40 s on a
-    degree-30 polynomial; primitive parts keep them small).  Past ``deadline``
-    (time.monotonic()) it raises TimeoutError."""
-    p = _integral(p)
-    if len(p) <= 1:
-        return 0
+def _sturm_sequence(p: list[int], deadline: float | None) -> list[list[int]]:
     seq = [p, _primitive(_derivative(p))]
     while len(seq[-1]) > 1:
         if deadline is not None and time.monotonic() > deadline:
@@ -125,14 +118,111 @@ def real_root_count(p, deadline: float | None = None) -> int:
         if len(r) == 1 and r[0] == 0:
             break
         seq.append(r)
+    return seq
 
-    def changes(signs):
-        signs = [s for s in signs if s != 0]
-        return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
 
+def _changes(signs) -> int:
+    signs = [s for s in signs if s != 0]
+    return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+
+
+def _sign(x) -> int:
+    return (x > 0) - (x < 0)
+
+
+def real_root_count(p, deadline: float | None = None) -> int:
+    """Number of distinct real roots (Sturm's theorem), exact: a primitive remainder
+    sequence over the integers (over Q the coefficients' fractions took 40 s on a
+    degree-30 polynomial; primitive parts keep them small).  Past ``deadline``
+    (time.monotonic()) it raises TimeoutError."""
+    p = _integral(p)
+    if len(p) <= 1:
+        return 0
+    seq = _sturm_sequence(p, deadline)
     at_minus = [(-1) ** (len(q) - 1) * (1 if q[-1] > 0 else -1) for q in seq]
     at_plus = [(1 if q[-1] > 0 else -1) for q in seq]
-    return changes(at_minus) - changes(at_plus)
+    return _changes(at_minus) - _changes(at_plus)
+
+
+def _root_bound(p: list[int]) -> Fraction:
+    """Cauchy's bound: every root z has |z| < 1 + max |c_i / c_d|."""
+    return 1 + max((Fraction(abs(c), abs(p[-1])) for c in p[:-1]), default=Fraction(0))
+
+
+def isolate_real_roots(p, deadline: float | None = None) -> list[tuple[Fraction, Fraction]]:
+    """The real roots of a squarefree polynomial, exactly: disjoint rational intervals
+    (a, b], one root in each, in increasing order (a == b: the rational root a itself).
+    Sturm sequences decide how many roots an interval holds; halving at rationals
+    separates them.  TimeoutError past ``deadline``."""
+    p = _integral(p)
+    if len(p) <= 1:
+        return []
+    seq = _sturm_sequence(p, deadline)
+
+    def variations(x: Fraction) -> int:
+        return _changes([_sign(evaluate(q, x)) for q in seq])
+
+    bound = _root_bound(p)
+    out: list[tuple[Fraction, Fraction]] = []
+    todo = [(-bound, bound, variations(-bound), variations(bound))]
+    while todo:
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutError("the real-root isolation ran past its time limit")
+        a, b, va, vb = todo.pop()
+        count = va - vb  # roots in (a, b] (neither end is a root but for exact hits)
+        if count == 0:
+            continue
+        if count == 1:
+            out.append((a, b))
+            continue
+        mid = (a + b) / 2
+        if evaluate(p, mid) == 0:
+            out.append((mid, mid))
+            # the root at mid is set aside: its neighbours are isolated around it
+            eps = (b - a) / 4
+            while evaluate(p, mid - eps) == 0 or evaluate(p, mid + eps) == 0 or \
+                    variations(mid - eps) - variations(mid + eps) != 1:
+                eps /= 2
+            todo.append((a, mid - eps, va, variations(mid - eps)))
+            todo.append((mid + eps, b, variations(mid + eps), vb))
+            continue
+        vm = variations(mid)
+        todo.append((a, mid, va, vm))
+        todo.append((mid, b, vm, vb))
+    return sorted(out)
+
+
+def refine_root(p, a: Fraction, b: Fraction, deadline: float | None = None) -> float:
+    """The float nearest the one root of squarefree p in (a, b] (as isolate_real_roots
+    gives it), by halving inside that certified interval in exact arithmetic until its
+    width is below the float's resolution: never a root of another interval."""
+    if a == b:
+        return float(a)
+    p = _integral(p)
+    if evaluate(p, b) == 0:
+        return float(b)
+    sa = _sign(evaluate(p, a))
+    while True:
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutError("the real-root refinement ran past its time limit")
+        scale = max(abs(a), abs(b), Fraction(1, 10**300))
+        if b - a <= scale * Fraction(1, 2 ** 60):
+            return _to_float((a + b) / 2)
+        mid = (a + b) / 2
+        s = _sign(evaluate(p, mid))
+        if s == 0:
+            return _to_float(mid)
+        if s == sa:
+            a = mid
+        else:
+            b = mid
+
+
+def _to_float(x: Fraction) -> float:
+    try:
+        return float(x)
+    except OverflowError:
+        return math.inf if x > 0 else -math.inf
 
 
 def complex_roots(p, iterations: int = 500, deadline: float | None = None):
@@ -168,14 +258,33 @@ def complex_roots(p, iterations: int = 500, deadline: float | None = None):
 
 
 def roots_with_realness(p, deadline: float | None = None):
-    """Roots as complex numbers, the exactly counted real ones first (imag set to 0);
-    TimeoutError past ``deadline``."""
-    roots = complex_roots(p, deadline=deadline)
-    n_real = real_root_count(p, deadline)
-    roots.sort(key=lambda z: abs(z.imag))
-    real = sorted(z.real for z in roots[:n_real])
-    nonreal = sorted(roots[n_real:], key=lambda z: (z.real, z.imag))
+    """Roots as complex numbers, the real ones first, in increasing order, then the
+    others; TimeoutError past ``deadline``.  Which roots are real is decided exactly
+    (isolate_real_roots), and each real value is refined inside its certified
+    interval.  The non-real values are Aberth's (with the roots nearest the real ones
+    set aside): numbers for display, not labels."""
+    intervals = isolate_real_roots(p, deadline)
+    real = [complex(refine_root(p, a, b, deadline)) for a, b in intervals]
+    nonreal: list[complex] = []
+    if len(intervals) < len(_trim(p)) - 1:
+        roots = complex_roots(p, deadline=deadline)
+        for r in real:
+            roots.remove(min(roots, key=lambda z: abs(z - r)))
+        # a conjugate pair's real parts may differ in the last bits: the order is read
+        # at 12 significant digits (the ids' order only, for display)
+        nonreal = sorted(roots, key=lambda z: (float(f"{z.real:.12g}"), z.imag))
     return [(z, True) for z in real] + [(z, False) for z in nonreal]
+
+
+def quadratic_roots(minpoly) -> list[tuple[int, complex, bool]]:
+    """The two roots of a monic a^2 + p a + q as (root_index of quadratic_root_text,
+    value, real), in the order roots_with_realness lists them: the root with -sqrt of
+    the discriminant first (the smaller where real, the one below the real axis where
+    not).  Realness is the exact sign of the discriminant; no float pairs a radical
+    with a numeric root."""
+    q, p = Fraction(minpoly[0]), Fraction(minpoly[1])
+    real = p * p - 4 * q > 0
+    return [(k, quadratic_root_text_value(minpoly, k), real) for k in (1, 0)]
 
 
 def squarefree_part(n: int) -> tuple[int, int]:

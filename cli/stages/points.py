@@ -207,11 +207,15 @@ def _located(ctx: Context, minpoly, coordinates, index: int,
                         numeric=tuple(_num(_float(c)) for c in coords), real=True,
                         field=field_),)
     minpoly_text = format_poly(poly_in_a(minpoly), [ctx.generator])
-    for r, (root, real) in enumerate(nf.roots_with_realness(minpoly, deadline)):
+    # degree 2: each radical's sign is known exactly with its root (quadratic_roots);
+    # else the real roots are isolated exactly (roots_with_realness)
+    roots = ([(root, real) for _, root, real in nf.quadratic_roots(minpoly)]
+             if degree == 2 else nf.roots_with_realness(minpoly, deadline))
+    for r, (root, real) in enumerate(roots):
         numeric = [nf.evaluate([complex(_float(c)) for c in g], root)
                    for g in coordinates]
         if degree == 2:
-            sign = 0 if _near(root, nf.quadratic_root_text_value(minpoly, 0)) else 1
+            sign = nf.quadratic_roots(minpoly)[r][0]
             exact = [nf.quadratic_value_text(g, minpoly, sign) for g in coordinates]
             root_text = nf.quadratic_root_text(minpoly, sign)
         else:
@@ -230,10 +234,6 @@ def _float(c) -> float:
         return float(c)
     except OverflowError:
         return math.inf if c > 0 else -math.inf
-
-
-def _near(x, y) -> bool:
-    return abs(complex(x) - complex(y)) < 1e-9 * max(1.0, abs(complex(y)))
 
 
 def _num(z) -> str:
