@@ -11,11 +11,10 @@ FROM debian:bookworm-slim
 ARG DEBIAN_FRONTEND=noninteractive
 COPY . /src
 WORKDIR /src
-RUN apt-get update && apt-get install -y --no-install-recommends singular python3 python3-venv && python3 -m venv /opt/mmode && /opt/mmode/bin/pip install . && ln -sf /opt/mmode/bin/mmode /usr/local/bin/mmode && mmode analyze mechanisms/slider-crank-two-circles.yaml \
- && apt-get clean && rm -rf /var/lib/apt/lists/* /root/.cache /src/build /src/*.egg-info /tmp/*
-# The extras: Dask for docker-compose.yml's scheduler and workers (--scheduler),
-# matplotlib for mmode sweep --plot.
-RUN /opt/mmode/bin/pip install --no-cache-dir '/src[dask,plot]' && rm -rf /src/build /src/*.egg-info /tmp/*
+RUN apt-get update && apt-get install -y --no-install-recommends singular python3 python3-venv && python3 -m venv /opt/mmode && /opt/mmode/bin/pip install . && ln -sf /opt/mmode/bin/mmode /usr/local/bin/mmode && mmode analyze mechanisms/slider-crank-two-circles.yaml --plots slider-crank-pictures \
+ && apt-get clean && rm -rf /var/lib/apt/lists/* /root/.cache /src/build /src/*.egg-info /src/slider-crank-pictures /tmp/*
+# The extra: Dask for docker-compose.yml's scheduler and workers (--scheduler).
+RUN /opt/mmode/bin/pip install --no-cache-dir '/src[dask]' && rm -rf /src/build /src/*.egg-info /tmp/*
 RUN useradd --create-home --uid 10001 mmode
 USER mmode
 WORKDIR /home/mmode

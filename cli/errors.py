@@ -4,7 +4,7 @@ Every error mmode raises on purpose derives from :class:`MmodeError`; the CLI
 turns it into one line on stderr and its ``exit_code``.  Anything else that
 escapes is a bug and exits with :data:`EXIT_INTERNAL`.
 
-Exit statuses (documented in the README):
+Exit statuses (documented in docs/options.md and the README):
 
 =====  =====================================================================
 0      analysis done

@@ -42,8 +42,9 @@ def test_both_commands_have_the_same_set_up_but_the_test_extra():
 def test_the_set_up_puts_mmode_on_path_and_the_run_command_uses_it():
     set_up, use = _set_up_and_use("run-command")
     assert set_up[-1] == LINK  # after the venv exists, so the link never dangles
-    assert use == "mmode analyze mechanisms/slider-crank-two-circles.yaml"
-    assert (ROOT / use.split()[-1]).is_file()
+    # the whole output, pictures included (--plots writes them as SVG files)
+    assert use == "mmode analyze mechanisms/slider-crank-two-circles.yaml --plots slider-crank-pictures"
+    assert (ROOT / use.split()[2]).is_file()
 
 
 def _block(after: str, fence: str) -> str:

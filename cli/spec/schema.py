@@ -25,6 +25,12 @@ _BODY = r"[A-Za-z][A-Za-z0-9_]{0,29}"
 _POINT = {"type": "array", "minItems": 2, "maxItems": 2,
           "items": {"type": ["integer", "number", "string"], "pattern": f"^{_RATIONAL}$"}}
 
+_RATIONAL_VALUE = {"type": ["integer", "number", "string"], "pattern": f"^{_RATIONAL}$"}
+# an angle of spatial_linkage: a rational point [cos, sin] of the unit circle, or the
+# rational tangent of its half
+_ANGLE = {"type": ["array", "object"], "minItems": 2, "maxItems": 2, "items": _RATIONAL_VALUE,
+          "additionalProperties": False, "properties": {"tan_half": _RATIONAL_VALUE},
+          "description": "[cos, sin] (a rational point of the unit circle) or {tan_half: t}"}
 _EXPRESSION = {"type": ["string", "integer", "number"]}
 DRAWING_SCHEMA = {
     "type": "object",
@@ -57,7 +63,7 @@ DRAWING_SCHEMA = {
 
 SPEC_SCHEMA = {
     "$schema": "https://json-schema.org/draft/2020-12/schema",
-    # A name, not a download address: editors are pointed at the file itself (README).
+    # A name, not a download address: editors are pointed at the file itself (docs/spec.md).
     "$id": "urn:mmode:spec-schema:1",
     "title": "mmode mechanism spec",
     "type": "object",
@@ -122,6 +128,27 @@ SPEC_SCHEMA = {
                                   "description": "'ground' or a body name"},
                         "through": _POINT, "direction": _POINT,
                         "variable": {"type": "string", "pattern": f"^{_NAME}$"}}}},
+            },
+        },
+        "spatial_linkage": {
+            "type": "object",
+            "additionalProperties": False,
+            "required": ["loop"],
+            "description": ("Instead of variables/equations: a closed loop of joints by its "
+                            "Denavit-Hartenberg parameters, T_i = Rz(theta_i) Tz(d_i) Tx(a_i) "
+                            "Rx(alpha_i), T_1 ... T_n = I (docs/spatial.md); mmode writes the "
+                            "loop-closure equations."),
+            "properties": {
+                "loop": {"type": "array", "minItems": 1, "maxItems": 24, "items": {
+                    "type": "object", "additionalProperties": False,
+                    "properties": {
+                        "joint": {"type": "string", "description": "R (revolute, the default: "
+                                  "variables c<k>, s<k>) or P (prismatic: variable d<k>)"},
+                        "name": {"type": "string", "pattern": f"^{_BODY}$",
+                                 "description": "names the variables c_NAME, s_NAME (or "
+                                                "d_NAME) instead of c<k>, s<k> (d<k>)"},
+                        "a": _RATIONAL_VALUE, "d": _RATIONAL_VALUE,
+                        "twist": _ANGLE, "angle": _ANGLE}}},
             },
         },
         "drawing": DRAWING_SCHEMA,
