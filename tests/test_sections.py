@@ -444,3 +444,11 @@ def test_along_the_parts_by_the_general_routes(spec, route):
     assert compare_along(load_spec(spec).expected["along"], report) == []
     ims = [i for p in report["singular_points"] for i in p["intersection_multiplicities"]]
     assert all("delta-adic" in i["method"] for i in ims)
+
+
+def test_a_pair_only_the_second_section_has_is_a_difference():
+    """The first section has no intersection multiplicity of V1 and V2, the second has
+    one: before, only the first section's pairs were compared and the two 'agreed'."""
+    (p,) = _shown((2, []), (2, [1]))
+    assert p.second_section_agrees is False
+    assert "i(V1, V2) none and 1 on x = 1" in p.section

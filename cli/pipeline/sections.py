@@ -85,14 +85,19 @@ def _compared(p: PointLocal, q: PointLocal, where: str):
         pairs.append((x, y))
         if x != y:
             differ.append(f"e(V{m}) {x} and {y} on {where}")
-    theirs = {tuple(im.modes): im for im in q.intersections}
-    for im in p.intersections:
-        other = theirs.get(tuple(im.modes))
-        y = other.value if other is not None else None
-        pairs.append((im.value, y))
-        if y != im.value:
-            differ.append(f"i(V{im.modes[0]}, V{im.modes[1]}) {im.value} and {y} on {where}")
+    # every pair either section has (one only the second has is a difference too)
+    ours = {tuple(im.modes): im.value for im in p.intersections}
+    theirs = {tuple(im.modes): im.value for im in q.intersections}
+    for modes in sorted(set(ours) | set(theirs)):
+        x, y = ours.get(modes), theirs.get(modes)
+        pairs.append((x, y))
+        if x != y or (modes in ours) != (modes in theirs):
+            differ.append(f"i(V{modes[0]}, V{modes[1]}) {_said(x)} and {_said(y)} on {where}")
     return pairs, differ
+
+
+def _said(value) -> str:
+    return "none" if value is None else str(value)
 
 
 def _cone_shape(facts: PointLocal) -> tuple:
