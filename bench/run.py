@@ -159,7 +159,8 @@ def time_points(spec, runs, timeout):
     except (SingularTimeout, Stopped):
         return {"points": {}, "ratio": None, "note": "the decomposition hit the time limit"}
     pairs = local.mode_pairs(dec)
-    contexts = [local.point_context(ctx, o, ctx.options.multiplicity) for o in pts.orbits]
+    contexts = [local.point_context(ctx, o, ctx.options.multiplicity, number=k + 1)
+                for k, o in enumerate(pts.orbits)]
     forms = local.formulations(ctx, dec) if contexts else []
 
     def script(step, points):

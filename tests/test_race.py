@@ -126,8 +126,6 @@ def test_more_batches_than_cores_start_with_a_probe_then_the_costliest(monkeypat
     from mmode.stages.context import Context, Options
     from mmode.singular import Runner, Singular
     from mmode.spec.reader import load_spec
-    monkeypatch.setattr(local, "cpu_count", lambda: 2)
-    monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
     t0 = time.monotonic()
     started, ended = {}, {}
 
@@ -139,7 +137,7 @@ def test_more_batches_than_cores_start_with_a_probe_then_the_costliest(monkeypat
         return RunResult(step, {"p1.point.done": "1"}, 0.05)
 
     spec = ROOT / "tests" / "golden" / "parabola-and-tangent-line" / "spec.yaml"
-    ctx = Context(load_spec(spec), Options(Singular("stand-in"), runner=Runner(run=run)))
+    ctx = Context(load_spec(spec), Options(Singular("stand-in"), runner=Runner(run=run), cores=2))
     forms = [{"label": "f0"}, {"label": "f1"}]
     got = [batch for batch, _, error, form in local.run_point_batches(
         ctx, lambda step, points: "", [{}] * 4, [[0], [1], [2], [3]], forms,
@@ -170,8 +168,6 @@ def test_a_probe_that_fails_or_times_out_lets_the_others_run(monkeypatch, failur
     from mmode.stages.context import Context, Options
     from mmode.singular import Runner, Singular
     from mmode.spec.reader import load_spec
-    monkeypatch.setattr(local, "cpu_count", lambda: 2)
-    monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
 
     def run(singular, script, *, step, timeout, keep_dir=None, cancel=None):
         if step.startswith("01-point1"):  # the probe (degree 1, first)
@@ -181,7 +177,7 @@ def test_a_probe_that_fails_or_times_out_lets_the_others_run(monkeypatch, failur
         return RunResult(step, {"p1.point.done": "1"}, 0.01)
 
     spec = ROOT / "tests" / "golden" / "parabola-and-tangent-line" / "spec.yaml"
-    ctx = Context(load_spec(spec), Options(Singular("stand-in"), runner=Runner(run=run)))
+    ctx = Context(load_spec(spec), Options(Singular("stand-in"), runner=Runner(run=run), cores=2))
     forms = [{"label": "f0"}, {"label": "f1"}]
     done = threading.Event()
     got = []

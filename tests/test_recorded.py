@@ -140,8 +140,6 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
     # The two batches race at once, as when the case was recorded on two cores: the
     # first batch's winner waits until the second has started its race, so neither
     # race's order is led by the other's winner (that would be "tried first").
-    monkeypatch.setattr(local, "cpu_count", lambda: 2)
-    monkeypatch.setattr(point_runs, "cpu_count", lambda: 2)
     second_started = threading.Event()
     batches = sorted({local_step.match(p.stem).group() for p in folder.glob("*.out")
                       if local_step.match(p.stem)})
@@ -162,7 +160,7 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
                             0.0, script, "replay")
 
     options = analysis.Options(Singular("replay"), timeout=300,
-                               runner=Runner(lazard_wins, replay.first))
+                               runner=Runner(lazard_wins, replay.first), cores=2)
     report = analysis.analyze(load_spec(DYAD / "spec.yaml"), options)
     assert report.status == "ok" and not report.not_computed
     note = (f"; {DYAD_ROUTE}; local standard bases by Lazard's method (homogenised) "

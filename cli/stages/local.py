@@ -31,7 +31,6 @@ from mmode.stages.points import poly_in_a
 from mmode.algebra.polynomials import to_singular
 from mmode.model.report import Component, TangentCone
 from mmode.stages.point_runs import run_point_batches
-from mmode.singular import cpu_count  # noqa: F401 - unused: tests that still patch it
 from mmode.stages.symmetry import carried_note, carried_orbits, carry_values
 
 BATCH_POINTS = 4  # beyond this many orbits per batch, each orbit runs on its own

@@ -12,7 +12,6 @@ from mmode.stages.context import Context, as_values
 from mmode.errors import MmodeError, ResourceLimit
 from mmode.stages.formulations import LEAD_CAP, race, race_order
 from mmode.singular import RunResult
-from mmode.singular import cpu_count  # noqa: F401 - unused: tests that still patch it
 
 
 def run_point_batches(ctx: Context, script, contexts: list[dict], batches: list[list[int]],
