@@ -18,6 +18,7 @@ from mmode.errors import SpecError
 from mmode.spec.expected_schema import EXPECTED_SCHEMA
 from mmode.spec.drawing import Drawing, read_drawing
 from mmode.spec.linkage import linkage_drawing, loop_equations
+from mmode.spec.spatial import spatial_loop_equations
 from mmode.algebra.polynomials import Budget, ExprError, Poly, exact_rational, format_poly, shown
 from mmode.algebra.expressions import parse_polynomial
 from mmode.spec.schema import (DRAWING_SCHEMA, MAX_EQUATIONS, MAX_VARIABLES, SPEC_SCHEMA, Validator,
@@ -138,15 +139,19 @@ def _parse_tree(root, filename: str) -> Mechanism:
     def err(keys, message):
         v.error(locate(keys), keys, message)
 
-    linkage = raw.get("planar_linkage")
-    if "planar_linkage" in raw:
+    form = "spatial_linkage" if "spatial_linkage" in raw else "planar_linkage"
+    linkage = raw.get(form)
+    if form in raw:
         for key in ("variables", "equations", "angles"):
             if key in raw:
-                err((key,), "give either planar_linkage or variables/angles/equations, not both")
+                err((key,), f"give either {form} or variables/angles/equations, not both")
+        if form == "spatial_linkage" and "planar_linkage" in raw:
+            err(("planar_linkage",), "give either planar_linkage or spatial_linkage, not both")
         if v.problems or linkage is None:
             raise SpecError(v.problems)
+        derive = spatial_loop_equations if form == "spatial_linkage" else loop_equations
         try:
-            raw["variables"], raw["angles"], generated = loop_equations(linkage, MAX_VARIABLES)
+            raw["variables"], raw["angles"], generated = derive(linkage, MAX_VARIABLES)
         except ValueError as e:
             for problem in e.args[0]:
                 err(problem.keys, problem.message)
@@ -237,7 +242,8 @@ def _parse_tree(root, filename: str) -> Mechanism:
              if not v.problems]
     drawing = read_drawing(raw.get("drawing") if variables_ok else None, variables,
                            parameters, angles, err,
-                           linkage_drawing(linkage, variables) if generated else None)
+                           linkage_drawing(linkage, variables)
+                           if generated and form == "planar_linkage" else None)
     if v.problems:
         raise SpecError(v.problems)
     if all(p.constant_value() is not None for p in equations):
