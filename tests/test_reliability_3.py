@@ -178,3 +178,20 @@ def test_a_spec_of_a_240_character_name_is_written_to_out(tmp_path):
     assert done.returncode == 0, done.stderr
     assert len(json.loads((out / ("a" * 240 + ".json")).read_text())["modes"]) == 3
     assert [p.name for p in out.iterdir()] == ["a" * 240 + ".json"]
+
+
+@pytest.mark.singular
+@pytest.mark.parametrize("option, what", [
+    ("--keep-scripts", "--keep-scripts: cannot write {folder}/"),
+    ("--plots", "--plots: cannot write {folder}"),  # matplotlib names no file
+])
+def test_analyze_keeps_its_report_where_kept_files_cannot_be_written(
+        unwritable_folder, option, what):
+    folder, why = unwritable_folder
+    done = mmode("analyze", FOUR_BAR, "--format", "json", option, folder)
+    assert done.returncode == 0, done.stderr
+    assert len(json.loads(done.stdout)["modes"]) == 3
+    warnings = [line for line in done.stderr.splitlines() if "warning" in line]
+    assert len(warnings) == 1 and warnings[0].startswith("mmode: warning: " + what.format(
+        folder=folder)), done.stderr
+    assert why in warnings[0]

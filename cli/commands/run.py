@@ -79,9 +79,26 @@ def choose_plot_axes(data: dict, plot_axes: str) -> dict:
 def _write_plots(data: dict, plots_dir) -> None:
     """--plots DIR of analyze and report: the figures as SVG files, said on stderr."""
     from mmode.report.html import write_plots
-    written, why_none = write_plots(data, Path(plots_dir))
+    try:
+        written, why_none = write_plots(data, Path(plots_dir))
+    except OSError as e:  # after the report: the figures are never worth it (a full disk)
+        say(f"warning: --plots: cannot write {e.filename or plots_dir}: {e.strerror or e} "
+            "(the report is written)")
+        return
     say(f"{len(written)} figure{'s' if len(written) != 1 else ''} written to "
         f"{plots_dir}" if written else f"--plots: {why_none}")
+
+
+def make_plots_folder(plots_dir) -> None:
+    """--plots DIR made before the analysis: a folder that cannot be is bad input then,
+    not after minutes of work."""
+    if plots_dir is None:
+        return
+    try:
+        Path(plots_dir).mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise BadOption(f"--plots {plots_dir}: cannot create the folder "
+                        f"({e.strerror or e})") from None
 
 
 def say(text: str) -> None:
@@ -194,6 +211,7 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
                               "mechanism": {"angles": [list(p) for p in mechanism.angles]}},
                              plot_axes)
         keep_dir = keep_folder(keep_scripts, mechanism.path)  # bad input before exit 3
+        make_plots_folder(plots_dir)
         if missing is not None:
             raise missing
         if keep_dir is not None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 import signal
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -154,10 +155,12 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
         if timeout <= 0:
             raise SingularTimeout(step, 0.0, {}, whole_run=True)
     with tempfile.TemporaryDirectory(prefix="mmode-") as workdir:
-        folder = Path(keep_dir) if keep_dir else Path(workdir)
-        folder.mkdir(parents=True, exist_ok=True)
+        # Singular runs in the fresh folder; --keep-scripts gets copies, best effort: a
+        # full disk there must not cost the analysis (one warning says so).
+        folder = Path(workdir)
         script_path = folder / f"{step}.sing"
         script_path.write_text(script)
+        _keep(keep_dir, script_path.name, script)
         # The command that re-runs the kept script by hand, and that a cold start runs.
         argv = command(singular, script_path.name)
         proc = None
@@ -181,7 +184,7 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
         except subprocess.TimeoutExpired:
             processes.kill_group(proc)
             stdout, stderr = proc.communicate()
-            _keep_output(folder, step, stdout, stderr, keep_dir)
+            _keep_output(step, stdout, stderr, keep_dir)
             raise SingularTimeout(step, timeout, partial_values(stdout),
                                   whole_run=timeout < limit) from None
         except BaseException:
@@ -198,9 +201,9 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
         seconds = time.monotonic() - start
         if cancelled.is_set():
             stdout += "// mmode: stopped here, another run of the portfolio finished first\n"
-            _keep_output(folder, step, stdout, stderr, keep_dir)
+            _keep_output(step, stdout, stderr, keep_dir)
             raise Cancelled(step)
-        _keep_output(folder, step, stdout, stderr, keep_dir)
+        _keep_output(step, stdout, stderr, keep_dir)
     if _out_of_memory(proc.returncode, stdout, stderr):
         raise SingularOutOfMemory(step, singular.memory_limit, partial_values(stdout))
     if proc.returncode == -signal.SIGXCPU:  # the backstop fired before the wall clock
@@ -304,9 +307,27 @@ def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
     raise (timeouts or errors)[0]
 
 
-def _keep_output(folder: Path, step: str, stdout: str, stderr: str, keep: Path | None):
-    if keep:
-        (folder / f"{step}.out").write_text(stdout)
-        (folder / f"{step}.err").write_text(stderr)
+def _keep_output(step: str, stdout: str, stderr: str, keep: Path | None):
+    _keep(keep, f"{step}.out", stdout)
+    _keep(keep, f"{step}.err", stderr)
+
+
+_KEEP_FAILED = threading.Event()  # said once a run: every later write would fail alike
+
+
+def _keep(keep: Path | None, name: str, text: str) -> None:
+    """Write a kept file; if it cannot be written, warn once on stderr and go on."""
+    if not keep:
+        return
+    path = Path(keep) / name
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+    except OSError as e:
+        if not _KEEP_FAILED.is_set():
+            _KEEP_FAILED.set()
+            where = "".join(c if c.isprintable() else ascii(c)[1:-1] for c in str(path))
+            sys.stderr.write(f"mmode: warning: --keep-scripts: cannot write {where}: "
+                             f"{e.strerror or e} (the scripts are not all kept)\n")
 
 
