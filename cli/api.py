@@ -21,7 +21,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from mmode.errors import (EXIT_INCOMPLETE, EXIT_LIMIT, EXIT_OK, EXIT_SINGULAR,
+from mmode.errors import (EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_LIMIT, EXIT_OK, EXIT_SINGULAR,
                           BadOption)
 from mmode.model.report import Report
 
@@ -29,7 +29,8 @@ __all__ = ["Analysis", "analyze", "load", "EXIT_STATUS_OF"]
 
 # A report's status -> the exit status the CLI gives for it.
 EXIT_STATUS_OF = {"ok": EXIT_OK, "failed": EXIT_SINGULAR, "timeout": EXIT_LIMIT,
-                  "out-of-memory": EXIT_LIMIT, "incomplete": EXIT_INCOMPLETE}
+                  "out-of-memory": EXIT_LIMIT, "incomplete": EXIT_INCOMPLETE,
+                  "bad-input": EXIT_BAD_INPUT}
 
 
 @dataclass(frozen=True)

@@ -167,12 +167,20 @@ def test_equations_that_are_not_invariant_are_refused(tmp_path, capsys):
     spec = tmp_path / "t.yaml"
     spec.write_text("name: t\nvariables: [q0, q1, q2, q3]\nrotations: [[q0, q1, q2, q3]]\n"
                     "equations: [q1 - 1/2, q2, q3]\n")
-    status = run_analyze(str(spec), output_format="json", out=io.StringIO())
+    out = io.StringIO()
+    status = run_analyze(str(spec), output_format="json", out=out)
     assert status == EXIT_BAD_INPUT
-    assert capsys.readouterr().err.strip() == (
-        f"mmode: {spec}:3:13: rotations[0]: the c-space is not invariant under "
-        "(q0, q1, q2, q3) -> -(q0, q1, q2, q3) (the image of V1 is no mode), so q and -q are "
-        "not the same configuration of this system")
+    line = (f"{spec}:3:13: rotations[0]: the c-space is not invariant under "
+            "(q0, q1, q2, q3) -> -(q0, q1, q2, q3) (the image of V1 is no mode), so q and -q "
+            "are not the same configuration of this system")
+    assert capsys.readouterr().err.strip().endswith(f"mmode: {line}")
+    # found only after Singular ran: what finished is kept (one mode, by hand the two
+    # points q = (±√3/2, 1/2, 0, 0), a prime over Q), the operation modes not computed
+    report = json.loads(out.getvalue())
+    assert report["status"] == "bad-input" and report["message"] == line
+    assert [m["dimension"] for m in report["modes"]] == [0]
+    assert "the operation modes (which primes are the same poses under q -> -q)" in \
+        report["not_computed"]
 
 
 def _terminal(data):

@@ -226,13 +226,11 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
         out.write(OutputFormat(output_format).formatter(out, wide, keep_dir).format(report))
         if plots_dir is not None:
             _write_plots(to_json(report), plots_dir)
-        if report.status == "failed":  # a Singular step failed: what finished is written
-            say(report.message)
-            return EXIT_SINGULAR
+        # what finished is written; the status says what did not (one table: the API's)
+        from mmode.api import EXIT_STATUS_OF
         if report.status != "ok":
             say(report.message)
-            return EXIT_LIMIT
-        return EXIT_OK
+        return EXIT_STATUS_OF.get(report.status, EXIT_SINGULAR)
     finally:
         if warm is not None:
             warm.close()

@@ -123,7 +123,9 @@ class SingularSetPart:
 
 @dataclass
 class Report:
-    status: str  # "ok", "timeout", "out-of-memory" or "failed" (a Singular step failed)
+    # "ok", "incomplete" (not_computed says what), "timeout", "out-of-memory", "failed" (a
+    # Singular step failed) or "bad-input" (a spec error only the results showed)
+    status: str
     mechanism: dict
     variables: list[str]
     equations: list[str]

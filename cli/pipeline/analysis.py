@@ -34,7 +34,7 @@ from mmode.stages import rotations
 from mmode.pipeline.assemble import build_report
 from mmode.stages.context import Context, Options, Stopped
 from mmode.stages.decompose import decompose
-from mmode.errors import ResourceLimit, SingularFailed
+from mmode.errors import ResourceLimit, SingularFailed, SpecError
 from mmode.stages.records import Outputs, Samples, frozen_map
 from mmode.stages.local import analyse_points, few_generators
 from mmode.stages.points import find_points
@@ -117,6 +117,9 @@ def analyze(mechanism: Mechanism, options: Options) -> Report:
 
 
 INCOMPLETE = "incomplete"
+# The spec is wrong in a way only Singular's results show (a rotations: group the
+# c-space is not invariant under): what finished is reported, exit status 2.
+BAD_INPUT = "bad-input"
 
 
 def unproven(report: Report) -> list[str]:
@@ -175,7 +178,8 @@ def run_stages(ctx: Context, stages=STAGES) -> tuple[Outputs, str, str | None]:
             outs = _note(outs, stage.output, (f"{stage.missed or stage.title} ({_text(error)})",))
     if failure is None:
         return outs, "ok", None
-    status = failure.status if isinstance(failure, ResourceLimit) else "failed"
+    status = (failure.status if isinstance(failure, ResourceLimit) else
+              BAD_INPUT if isinstance(failure, SpecError) else "failed")
     return outs, status, _text(failure)
 
 

@@ -12,9 +12,11 @@ report derives the rest from those images (``mmode.report.operation_modes``).
 from __future__ import annotations
 
 from mmode.errors import ResourceLimit, SingularFailed, SpecError
+from mmode.stages.context import Stopped
 from mmode.stages.records import OperationImages, frozen_map
 
 STAGE_NAME = "operation modes (q and -q the same pose)"
+NOT_COMPUTED = "the operation modes (which primes are the same poses under q -> -q)"
 
 
 def unit_constraint_text(group) -> str:
@@ -49,8 +51,7 @@ def count_operation_modes(ctx, dec, *, zero_dimensional_as_parts: bool = False):
     except ResourceLimit as e:
         # The modes stand without it; later stages say if the whole run is out of time.
         ctx.log.stopped(e)
-        return OperationImages(not_computed=("the operation modes (which primes are the same "
-                                             "poses under q -> -q)",))
+        return OperationImages(not_computed=(NOT_COMPUTED,))
     mode_images = {mode.id: [] for mode in dec.modes}
     part_images = {i: [] for i in range(1, len(parts) + 1)}
     orbit_images = {i: [] for i in range(1, len(orbits) + 1)}
@@ -59,10 +60,13 @@ def count_operation_modes(ctx, dec, *, zero_dimensional_as_parts: bool = False):
         if 0 in images:
             place = m.rotation_places[k - 1] if k <= len(m.rotation_places) else m.path
             shown = ", ".join(group)
-            raise SpecError([f"{place}: rotations[{k - 1}]: the c-space is not invariant "
-                             f"under ({shown}) -> -({shown}) (the image of "
-                             f"V{images.index(0) + 1} is no mode), so q and -q are not the "
-                             "same configuration of this system"])
+            # Found only after Singular ran: the modes found stand (a partial report,
+            # status bad-input, exit 2), the operation modes are not computed.
+            error = SpecError([f"{place}: rotations[{k - 1}]: the c-space is not invariant "
+                               f"under ({shown}) -> -({shown}) (the image of "
+                               f"V{images.index(0) + 1} is no mode), so q and -q are not the "
+                               "same configuration of this system"])
+            raise Stopped(error, None, (NOT_COMPUTED,))
         for mode, image in zip(dec.modes, images):
             mode_images[mode.id].append({"negated": list(group), "mode": image})
         for i in part_images:
