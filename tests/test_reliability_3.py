@@ -164,7 +164,7 @@ def test_a_cache_that_cannot_be_written_warns_once_and_the_check_decides(unwrita
     assert done.returncode == 0, done.stdout + done.stderr
     assert done.stdout.splitlines()[-1] == "2 of 2 ok"
     warning, = done.stderr.splitlines()
-    assert warning.startswith(f"mmode: warning: cannot write the cache entry {cache}/")
+    assert warning.startswith(f"mmode: warning: cache entry not written: {cache}/")
     assert warning.endswith(f".json: {why} (results are not cached)")
     assert leftovers(cache) == []
 
@@ -195,3 +195,118 @@ def test_analyze_keeps_its_report_where_kept_files_cannot_be_written(
     assert len(warnings) == 1 and warnings[0].startswith("mmode: warning: " + what.format(
         folder=folder)), done.stderr
     assert why in warnings[0]
+
+
+# -- 5. a cache that cannot decide a verdict ----------------------------------------------
+
+def four_bar_expecting_two_modes(tmp_path):
+    """The paper's 4-bar (3 modes, 3 points) with an expected: block that is false."""
+    text = FOUR_BAR.read_text()
+    head = text[:text.index("expected:")]
+    spec = tmp_path / "four-bar.yaml"
+    spec.write_text(head + "expected:\n  modes: 2\n  singular_points: 1\n")
+    return spec
+
+
+def check(spec, cache, config):
+    return mmode("check", "-q", "--format", "json", "--cache-dir", cache, spec,
+                 env=dict(os.environ, XDG_CONFIG_HOME=str(config)))
+
+
+def entries(cache):
+    return [p for p in cache.rglob("*.json")]
+
+
+def forged(entry):
+    """What someone who can write the cache folder puts there: the report with the
+    modes and points the false expected: block wants (plain JSON, or the entry's own
+    first line kept above the forged report)."""
+    text = entry.read_text()
+    header, _, body = text.partition("\n")
+    report = json.loads(body if header.startswith("mmode-cache-entry") else text)
+    report["modes"] = report["modes"][:2]
+    report["singular_points"] = report["singular_points"][:1]
+    return report, header
+
+
+@pytest.mark.singular
+@pytest.mark.parametrize("keep_header", [False, True])
+def test_a_forged_cache_entry_does_not_pass_the_check(tmp_path, keep_header):
+    spec, cache, config = four_bar_expecting_two_modes(tmp_path), tmp_path / "c", tmp_path / "k"
+    first = check(spec, cache, config)
+    assert first.returncode == 5, first.stderr  # the truth: 3 modes, 3 points
+    entry, = entries(cache)
+    report, header = forged(entry)
+    entry.write_text((header + "\n" if keep_header else "") + json.dumps(report))
+    again = check(spec, cache, config)
+    assert again.returncode == 5, again.stdout  # recomputed, not taken from the entry
+    result, = json.loads(again.stdout)["results"]
+    assert (result["cached"], result["summary"]["modes"]) == (False, 3)
+    assert again.stderr.splitlines() == [
+        f"mmode: warning: cache entry ignored: {entry}: not written by this user's mmode "
+        "(its authentication fails) (recomputed)"]
+
+
+@pytest.mark.singular
+@pytest.mark.parametrize("plant, why", [
+    (lambda path: path.write_text("{}"), "not written by this user's mmode (its "
+                                         "authentication fails)"),
+    (lambda path: path.write_text("[" * 100000 + "]" * 100000),
+     "not written by this user's mmode (its authentication fails)"),
+    (lambda path: os.mkfifo(path), "not a regular file"),
+    (lambda path: path.symlink_to("/dev/zero"), "cannot read it: Too many levels of "
+                                                "symbolic links"),
+])
+def test_a_malformed_or_foreign_cache_entry_is_a_miss(tmp_path, plant, why):
+    spec, cache, config = four_bar_expecting_two_modes(tmp_path), tmp_path / "c", tmp_path / "k"
+    check(spec, cache, config)
+    entry, = entries(cache)
+    entry.unlink()
+    plant(entry)
+    again = check(spec, cache, config)
+    assert again.returncode == 5, again.stderr
+    assert json.loads(again.stdout)["results"][0]["summary"]["modes"] == 3
+    assert again.stderr.splitlines() == [
+        f"mmode: warning: cache entry ignored: {entry}: {why} (recomputed)"]
+
+
+def test_the_cache_key_is_made_once_readable_by_its_user_only(tmp_path, monkeypatch):
+    from mmode.batch import cache
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path))
+    secret = cache.user_secret()
+    path = tmp_path / "mmode" / "cache-key"
+    assert len(secret) == 32 and path.stat().st_mode & 0o777 == 0o600
+    assert cache._secret.__wrapped__(str(path)) == secret  # read back, not made again
+    path.chmod(0o644)
+    with pytest.raises(cache.CacheUnusable) as refused:
+        cache._secret.__wrapped__(str(path))
+    assert str(refused.value) == (f"the cache key {path} is not a file of this user's that "
+                                  "only they can read (mode 0600): not used")
+
+
+@pytest.mark.parametrize("report, why", [
+    ([], "the entry: not an mmode analysis report (no schema_version)"),
+    ("x", "the entry: not an mmode analysis report (no schema_version)"),
+    ({}, "the entry: not an mmode analysis report (no schema_version)"),
+    ({"status": "ok"}, "the entry: not an mmode analysis report (no schema_version)"),
+])
+def test_an_authenticated_entry_of_another_shape_is_ignored(tmp_path, report, why):
+    # e.g. written by a buggy mmode with this user's key: still never a result
+    from mmode.batch import cache
+    secret, path = b"k" * 32, tmp_path / "entry.json"
+    path.write_text(cache.entry_text(secret, "key", report))
+    with pytest.raises(cache.EntryIgnored) as ignored:
+        cache.read_entry(path, "key", secret)
+    assert str(ignored.value) == why
+
+
+def test_an_authenticated_entry_is_read_back_and_bound_to_its_key(tmp_path):
+    from mmode.batch import cache
+    report = json.loads((REPORTS / "four-bar-equal-links.json").read_text())
+    secret, path = b"k" * 32, tmp_path / "entry.json"
+    path.write_text(cache.entry_text(secret, "key", report))
+    assert cache.read_entry(path, "key", secret) == report
+    with pytest.raises(cache.EntryIgnored):  # moved to another spec's name
+        cache.read_entry(path, "other", secret)
+    with pytest.raises(cache.EntryIgnored):  # another user's secret
+        cache.read_entry(path, "key", b"j" * 32)

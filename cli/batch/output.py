@@ -105,13 +105,16 @@ class Progress:
         self.tty = self.stream.isatty()
         self.start = time.monotonic()
         self.failed = self.cached = 0
-        self.warned = False
+        self.warned: set[str] = set()
 
     def __call__(self, result: SpecResult, done: int, total: int) -> None:
-        if result.warnings and not self.warned:  # not progress: said even when quiet
-            self.warned = True  # once: a full cache fails every spec the same way
+        for warning in result.warnings:  # not progress: said even when quiet
+            kind = warning.split(":", 1)[0]
+            if kind in self.warned:
+                continue  # once a kind: a full cache fails every spec the same way
+            self.warned.add(kind)
             self.stream.write(("\n" if self.tty and not self.quiet and done > 1 else "")
-                              + f"mmode: warning: {printable(result.warnings[0])}\n")
+                              + f"mmode: warning: {printable(warning)}\n")
         if self.quiet:
             return
         self.failed += result.status != "ok"

@@ -27,8 +27,9 @@ from mmode.singular import children as processes
 from mmode.errors import (BadOption, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_MISMATCH, EXIT_OK,
                      EXIT_SINGULAR, SpecError)
 from mmode.batch.expectations import Mismatch, compare
+from mmode.batch.cache import CacheUnusable, EntryIgnored, entry_text, read_entry, user_secret
 
-CACHE_SCHEMA = 2
+CACHE_SCHEMA = 3  # 3: entries authenticated (mmode.batch.cache)
 # Read once, while the module loads (one thread): os.umask can only be read by setting it.
 _UMASK = os.umask(0o022)
 os.umask(_UMASK)
@@ -311,7 +312,10 @@ def analyse_one(spec: Path, options: BatchOptions, *, cores: int, memory: str | 
         except SpecError:
             pass  # the run says why
     key = cache_key(spec, options, identity) if options.cache_dir else None
-    cached = _cached(options.cache_dir, key)
+    secret, warnings = _cache_secret(key)
+    if secret is None:
+        key = None
+    cached = _cached(options.cache_dir, key, secret, warnings)
     limit = (expected or {}).get("time_limit")
     if cached is not None and not limit:
         result = SpecResult(spec, "ok", EXIT_OK, 0.0, report=cached, cached=True)
@@ -319,11 +323,12 @@ def analyse_one(spec: Path, options: BatchOptions, *, cores: int, memory: str | 
         result = _run_child(spec, options, cores, memory, limit, on_start)
         if key and result.status == "ok" and complete(result.report):
             try:  # best effort: a cache that cannot be written only costs a rerun
-                write_atomically(options.cache_dir / key[:2] / f"{key}.json",
-                                 json.dumps(result.report, sort_keys=True))
+                write_atomically(_entry_path(options.cache_dir, key),
+                                 entry_text(secret, key, result.report))
             except OSError as e:
-                result.warnings.append(f"cannot write the cache entry {e.filename}: "
-                                       f"{e.strerror} (results are not cached)")
+                warnings.append(f"cache entry not written: {e.filename}: {e.strerror} "
+                                "(results are not cached)")
+    result.warnings += warnings
     if result.cached:  # the same analysis, first made from a file of another name
         result.report.setdefault("mechanism", {})["file"] = str(spec)
     if options.check:
@@ -401,14 +406,33 @@ def share_of(jobs: int, memory_limit: str | None) -> tuple[int, str | None]:
     return cores, _memory_share(memory_limit, jobs, cores)
 
 
-def _cached(cache_dir: Path | None, key: str | None) -> dict | None:
-    if not cache_dir or not key:
-        return None
-    path = cache_dir / key[:2] / f"{key}.json"
+def _entry_path(cache_dir: Path, key: str) -> Path:
+    return cache_dir / key[:2] / f"{key}.json"
+
+
+def _cache_secret(key: str | None) -> tuple[bytes | None, list[str]]:
+    """The secret entries are authenticated with (mmode.batch.cache), and the warnings
+    of a cache that cannot be used without one."""
+    if key is None:
+        return None, []
     try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
-        return None  # absent, or unreadable: recomputed
+        return user_secret(), []
+    except CacheUnusable as e:
+        return None, [f"cache not used: {e}"]
+
+
+def _cached(cache_dir: Path | None, key: str | None, secret: bytes | None,
+            warnings: list[str]) -> dict | None:
+    """The cached report, or None: absent, or an entry that is not taken (then a warning:
+    recomputed, and overwritten)."""
+    if not cache_dir or not key or secret is None:
+        return None
+    path = _entry_path(cache_dir, key)
+    try:
+        return read_entry(path, key, secret)
+    except EntryIgnored as e:
+        warnings.append(f"cache entry ignored: {path}: {e} (recomputed)")
+        return None
 
 
 def _memory_share(text: str | None, jobs: int, cores: int) -> str | None:
