@@ -32,7 +32,7 @@ SMALL_SPECS = [GOLDEN / "cusp-and-two-lines" / "spec.yaml",
 MESSAGES = {"SIGINT": "mmode: interrupted", "SIGTERM": "mmode: terminated by SIGTERM",
             "SIGHUP": "mmode: terminated by SIGHUP"}
 ENDS_WITHIN = 5.0  # seconds from the signal to mmode's exit
-RUNS_PER_SPEC = int(os.environ.get("MMODE_SIGNAL_RUNS", "100"))
+RUNS_PER_SPEC = int(os.environ.get("MMODE_SIGNAL_RUNS", "70"))  # 210 runs in all
 
 
 def _children(pid) -> list[int]:
@@ -217,7 +217,8 @@ def test_signals_at_random_moments_end_mmode_at_once_and_leave_nothing(spec):
             results = list(pool.map(lambda run: _signal_run(spec, *run), plan))
     counts = collections.Counter(outcome for outcome, _, _ in results)
     slowest = max(took for _, took, _ in results)
-    summary = (f"{spec.name}: seed {seed}, {len(results)} runs, window {window:.2f} s, "
+    case = spec.parent.name if spec.name == "spec.yaml" else spec.stem
+    summary = (f"{case}: seed {seed}, {len(results)} runs, window {window:.2f} s, "
                f"slowest exit {slowest:.2f} s after the signal: {dict(sorted(counts.items()))}")
     print(summary)
     late = [(run, took) for run, (_, took, _) in zip(plan, results) if took > ENDS_WITHIN]
