@@ -310,3 +310,16 @@ def test_an_authenticated_entry_is_read_back_and_bound_to_its_key(tmp_path):
         cache.read_entry(path, "other", secret)
     with pytest.raises(cache.EntryIgnored):  # another user's secret
         cache.read_entry(path, "key", b"j" * 32)
+
+
+@pytest.mark.parametrize("key", ["modes", "singular_points"])
+def test_a_report_whose_lists_are_numbers_is_bad_input(tmp_path, key):
+    data = json.loads((REPORTS / "four-bar-equal-links.json").read_text())
+    data[key] = 3
+    path = tmp_path / "report.json"
+    path.write_text(json.dumps(data))
+    for output_format in ("terminal", "json", "markdown", "html"):
+        done = mmode("report", path, "--format", output_format)
+        assert done.returncode == 2, done.stderr
+        assert done.stderr.startswith(f"mmode: {path}: not a complete mmode analysis report (")
+        assert len(done.stderr.splitlines()) == 1

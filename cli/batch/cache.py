@@ -161,6 +161,10 @@ def parse_report(body: bytes) -> dict:
         from_json(data, "the entry")
     except BadOption as e:
         raise EntryIgnored(str(e)) from None
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError,
+            RecursionError) as e:  # a shape from_json's checks let by (modes: 3)
+        raise EntryIgnored(f"not a complete mmode analysis report ({type(e).__name__}: "
+                           f"{e})") from None
     if not complete(data):
         raise EntryIgnored("not a complete report")
     return data

@@ -44,7 +44,12 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
             raise BadOption(f"{name}: not a report: nested too deeply") from None
         if plot_axes:
             data = choose_plot_axes(data, plot_axes)
-        loaded = from_json(data, name)
+        try:
+            loaded = from_json(data, name)
+        except (KeyError, TypeError, ValueError, AttributeError, IndexError,
+                RecursionError) as e:  # a shape from_json's checks let by (modes: 3)
+            raise BadOption(f"{name}: not a complete mmode analysis report "
+                            f"({type(e).__name__}: {e})") from None
         try:
             text = OutputFormat(output_format).formatter(out, wide, scripts_dir).format(loaded)
         except Exception as e:  # noqa: BLE001 - a crafted report that from_json let by
