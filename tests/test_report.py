@@ -208,7 +208,7 @@ from conftest import FIXTURES  # noqa: E402
 from mmode.cli import run_report  # noqa: E402  # noqa: E402
 from mmode.errors import BadOption  # noqa: E402  # noqa: E402
 from mmode.model.report import SingularSetPart
-from mmode.report.derived import real_lines  # noqa: E402  # noqa: E402
+from mmode.report.derived import real_lines, transition_graph  # noqa: E402
 
 REPORTS = FIXTURES / "reports"
 RECORDED = sorted(p.stem for p in REPORTS.glob("*.json"))
@@ -443,12 +443,25 @@ def test_markdown_tables_end_before_the_text_after_them():
     assert html.count("<tr>") == 1 + 3 + 1 + 3 + 1 + 3  # modes, points, joint angles
 
 
+def test_a_parts_meetings_are_data_and_old_reports_read_them_off_the_words():
+    report = recorded("four-bar-equal-links")
+    report.singular_set = [SingularSetPart(["x"], 1, ["singular locus of mode 2"],
+                                           meetings=[[1, 3]])]
+    edges = {(tuple(e["modes"]), e["at"]) for e in transition_graph(report)["edges"]}
+    assert (("V1", "V3"), "S1") in edges  # from the typed field, not the words
+    data = json.loads(json.dumps(to_json(report)))
+    del data["singular_set"][0]["meetings"]  # as written before the field existed
+    data["singular_set"][0]["sources"] = ["modes 2 and 3 meet"]
+    again = from_json(data)
+    assert again.singular_set[0].meetings == [[2, 3]]
+
+
 def test_the_summary_of_modes_meeting_along_surfaces():
     """Kong's 3-RER: modes of 4 and 3 DOF meeting along 2-dimensional parts, where no
     intersection multiplicity is defined (a constructed report: no Singular)."""
     report = recorded("four-bar-equal-links")
     report.modes[2].dimension = 3
-    report.singular_set = [SingularSetPart(["x"], 2, ["modes 1 and 3 meet"])]
+    report.singular_set = [SingularSetPart(["x"], 2, ["modes 1 and 3 meet"], meetings=[[1, 3]])]
     report.singular_points = report.singular_points[:1]
     from mmode.report.wording import summary
     text = "\n".join(summary(report))

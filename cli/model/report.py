@@ -119,6 +119,8 @@ class SingularSetPart:
     ideal: list = field(default_factory=list, repr=False, compare=False)  # internal Polys
     # Per rotation group, the part it goes to under q -> -q: {"negated", "part": k}.
     images: list = field(default_factory=list)
+    # The pairs of modes [i, j] (i < j) whose meeting this part is (sources says it in words).
+    meetings: list = field(default_factory=list)
 
 
 @dataclass

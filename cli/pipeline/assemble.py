@@ -105,7 +105,8 @@ def _parts(ctx: Context, outs: Outputs) -> list[SingularSetPart]:
                                                 "part": len(dec.parts) + x["orbit"]}
                                                for x in orbits[j])
     return [SingularSetPart(ctx.show(part.ideal), part.dimension, list(part.sources),
-                            list(part.ideal), images=list(images.get(i, ())))
+                            list(part.ideal), images=list(images.get(i, ())),
+                            meetings=[list(pair) for pair in part.meetings])
             for i, part in enumerate(parts, start=1)]
 
 

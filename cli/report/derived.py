@@ -6,7 +6,6 @@ the JSON, and reading a report back recomputes them."""
 from __future__ import annotations
 
 import math
-import re
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
@@ -145,9 +144,6 @@ def constant_values(generators, variables) -> dict:
     return values
 
 
-_MEET = re.compile(r"modes (\d+) and (\d+) meet")
-
-
 def transition_graph(report: Report) -> dict:
     """Modes as nodes, the points and singular-set parts where two meet as edges, with
     the intersection multiplicity and whether the meeting is tangential."""
@@ -169,8 +165,7 @@ def transition_graph(report: Report) -> dict:
     for k, part in enumerate(report.singular_set, start=1):
         point = generic.get(k)
         found = {tuple(im.modes): im for im in point.intersection_multiplicities} if point else {}
-        pairs = list(found) + [tuple(sorted((int(a), int(b))))
-                               for s in part.sources for a, b in _MEET.findall(s)]
+        pairs = list(found) + [tuple(pair) for pair in part.meetings]
         for pair in pairs:
             add(pair, f"S{k}", found.get(pair), None)
     for p in report.singular_points:

@@ -6,6 +6,8 @@ before it becomes a Report (re-rendering needs no Singular)."""
 
 from __future__ import annotations
 
+import re
+
 from mmode.errors import BadOption
 from mmode.model.report import SCHEMA_VERSION, Report
 from mmode.report.derived import joint_angles, numeric_value, real_lines, transition_graph
@@ -50,13 +52,32 @@ def from_json(data, name: str = "the report") -> Report:
         raise BadOption(f"{name}: not a complete mmode analysis report ({bad}: not a "
                         "list of text of the length mmode writes)")
     try:
-        report = Report.from_stored(data)
+        report = Report.from_stored(_with_meetings(data))
         to_json(report)  # the derived keys (transition graph, angles) must compute
         return report
     except (KeyError, TypeError, ValueError, AttributeError, IndexError,
             RecursionError) as e:
         raise BadOption(f"{name}: not a complete mmode analysis report "
                         f"({type(e).__name__}: {e})") from None
+
+
+_MEET = re.compile(r"modes (\d+) and (\d+) meet")
+
+
+def _with_meetings(data: dict) -> dict:
+    """A report written before singular-set parts carried their meetings as data: the
+    pairs read off the words mmode wrote there, the only place they were."""
+    parts = data.get("singular_set")
+    if not isinstance(parts, list) or all(isinstance(p, dict) and "meetings" in p
+                                          for p in parts):
+        return data
+    data = dict(data)
+    data["singular_set"] = [
+        {**p, "meetings": [list(pair) for pair in sorted(
+            {tuple(sorted((int(a), int(b)))) for s in p.get("sources", [])
+             if isinstance(s, str) for a, b in _MEET.findall(s)})]}
+        if isinstance(p, dict) and "meetings" not in p else p for p in parts]
+    return data
 
 
 # Text a person typed into the spec: escaped by every formatter where it is printed.
@@ -103,6 +124,10 @@ def _foreign_shape(data: dict) -> str | None:
     for k, mode in enumerate(data.get("modes") or []):
         if not isinstance(mode, dict) or not texts(mode.get("generators")):
             return f"modes.{k}.generators"
+    sym = data.get("symmetries")
+    if sym is not None and not (isinstance(sym, dict) and texts(sym.get("generators"))
+                                and type(sym.get("order")) is int and sym["order"] >= 1):
+        return "symmetries"
     for k, point in enumerate(data.get("singular_points") or []):
         if not isinstance(point, dict):
             return f"singular_points.{k}"

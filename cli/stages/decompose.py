@@ -107,11 +107,13 @@ def read_decomposition(ctx: Context, v: Values, algorithm: str) -> Decomposition
         not_computed.append("whether the constraint ideal is radical")
     parts: dict[tuple, tuple[list[Poly], int, list[str]]] = {}
 
-    def add_part(gens, dimension, source):
+    def add_part(gens, dimension, source, meeting=None):
         key = tuple(sorted(ctx.text(gens)))
         if key not in parts:
-            parts[key] = (gens, dimension, [])
+            parts[key] = (gens, dimension, [], [])
         parts[key][2].append(source)
+        if meeting is not None and meeting not in parts[key][3]:
+            parts[key][3].append(meeting)
 
     modes = []
     for k, gens, dimension, smooth in raw:
@@ -144,10 +146,10 @@ def read_decomposition(ctx: Context, v: Values, algorithm: str) -> Decomposition
                 if f"{key}.dim" not in v:
                     break  # the run stopped here (time limit)
                 add_part(ctx.parse(v[f"{key}.gens"]), v.int(f"{key}.dim"),
-                         f"modes {lo} and {hi} meet")
+                         f"modes {lo} and {hi} meet", (lo, hi))
     # Canonical order, whatever order Singular returned the primes in.
-    ordered = [Part(tuple(gens), dimension, tuple(sources))
-               for gens, dimension, sources in sorted(
+    ordered = [Part(tuple(gens), dimension, tuple(sources), tuple(sorted(meetings)))
+               for gens, dimension, sources, meetings in sorted(
                    parts.values(), key=lambda t: (sorted(t[2]), ctx.text(t[0])))]
     return Decomposition(
         algorithm=algorithm, dimension=dim, radical=radical, radical_ideal=radical_ideal,

@@ -44,7 +44,8 @@ class Part:
 
     ideal: Ideal
     dimension: int
-    sources: tuple[str, ...]
+    sources: tuple[str, ...]  # prose for the report ("singular locus of mode 1", ...)
+    meetings: tuple[tuple[int, int], ...] = ()  # the pairs of modes (ids) meeting here
 
 
 @dataclass(frozen=True)
