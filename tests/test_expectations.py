@@ -73,3 +73,44 @@ def test_each_difference_is_named_with_what_was_expected_and_what_was_got():
 def test_an_unreadable_expected_coordinate_is_a_mismatch_not_a_crash():
     (m,) = compare({"points": [{"coordinates": ["os.system('x')", "1"]}]}, REPORT)
     assert m.key == "points[1].coordinates" and "unreadable" in m.got
+
+
+def _exact_point(coordinates, numeric, degree=1):
+    point = _point(numeric)
+    point["coordinates"] = list(coordinates)
+    point["field"] = {"degree": degree}
+    return point
+
+
+def test_exact_expectations_are_compared_exactly():
+    # a rational point within 1e-8 of (sqrt(2), 0): numerically the same, exactly not
+    near = dict(REPORT, singular_points=[_exact_point(["14142135623731/10000000000000", "0"],
+                                                      ["1.41421356237", "0"])])
+    (mismatch,) = compare({"points": [{"coordinates": ["sqrt(2)", "0"]}]}, near)
+    assert mismatch.key == "points[1].coordinates"
+    # the same point given as a decimal expectation: a numeric comparison, met
+    assert compare({"points": [{"coordinates": ["1.4142135623731", "0"]}]}, near) == []
+    # a quadratic field's point in mmode's radicals, met by every exact spelling of it
+    real = dict(REPORT, singular_points=[_exact_point(["1/2", "-1/2*sqrt(3)"],
+                                                      ["0.5", "-0.866025403784"], 2)])
+    for spelling in ("-sqrt(3)/2", "-sqrt(3/4)", "-sqrt(12)/4", "-1/(2/sqrt(3))"):
+        assert compare({"points": [{"coordinates": ["1/2", spelling]}]}, real) == [], spelling
+    assert compare({"points": [{"coordinates": ["1/2", "sqrt(3)/2"]}]}, real) != []
+    imaginary = dict(REPORT, singular_points=[_exact_point(["-1/2 + i*sqrt(3)/2", "0"],
+                                                           ["-0.5+0.866025403784i", "0"], 2)])
+    assert compare({"points": [{"coordinates": ["-1/2 + I*sqrt(3)/2", "0"]}]},
+                   imaginary) == []
+    assert compare({"points": [{"coordinates": ["(-1 + sqrt(-3))/2", "0"]}]},
+                   imaginary) == []
+
+
+@pytest.mark.parametrize("a, b", [("sqrt(8)", "2*sqrt(2)"), ("(1 + sqrt(2))^2", "3 + 2*sqrt(2)"),
+                                  ("sqrt(2)*sqrt(6)", "2*sqrt(3)"), ("1/sqrt(-4)", "-I/2"),
+                                  ("sqrt(3) + sqrt(2)", "sqrt(2) + sqrt(3)"),
+                                  ("sqrt(2) + sqrt(3)", "sqrt(5)"), ("I*I", "-1"),
+                                  ("sqrt(50)/5", "sqrt(2)")])
+def test_exact_equality_agrees_with_sympy(a, b):
+    from mmode.batch.expectations import exact_value
+    assert exact_value(a) is not None and exact_value(b) is not None
+    same = sympy.simplify(sympy.sympify(a) - sympy.sympify(b)) == 0
+    assert (exact_value(a) == exact_value(b)) == same

@@ -2,9 +2,13 @@
 
 Used by ``mmode check`` and by the project's golden tests alike.  Every key of the
 block is compared; each difference is a :class:`Mismatch` (key, expected, got).
-Expected coordinates are exact numbers written as text (``sqrt(3)/2``,
-``-I*sqrt(5)/2``, ``2**(1/8)``), read by a small whitelist evaluator, never by
-``eval`` or sympy (which would run code from the spec).
+Expected coordinates are numbers written as text (``sqrt(3)/2``, ``-I*sqrt(5)/2``,
+``2**(1/8)``, ``1.3247``), read by a small whitelist evaluator, never by ``eval`` or
+sympy (which would run code from the spec).  Where the expectation is exact (integers,
+fractions, ``sqrt`` of rationals, ``I``, integer powers: no decimal point) and the
+report's coordinate is too (over Q, or over a quadratic field, written in radicals),
+the two are compared exactly, as sums of square roots over Q(i); otherwise (a decimal
+expectation, a root of higher degree) numerically, to COORDINATE_TOLERANCE.
 """
 
 from __future__ import annotations
@@ -13,6 +17,7 @@ import ast
 import cmath
 from collections import Counter
 from dataclasses import dataclass
+from fractions import Fraction
 
 COORDINATE_TOLERANCE = 1e-8
 _MAX_COORDINATE_CHARS = 200
@@ -79,6 +84,165 @@ def _evaluate(node, text: str) -> complex:
             raise CoordinateError(f"not a finite number: {text!r}") from None
     raise CoordinateError(f"not a number this reads (integers, decimals, + - * / ^, "
                           f"sqrt, I): {text!r}")
+
+
+class Radicals:
+    """An exact number sum_k c_k*sqrt(k) over squarefree k >= 1, each c_k in Q(i) (a pair
+    of Fractions); distinct sqrt(k) are linearly independent over Q(i), so two values are
+    equal exactly when their terms are."""
+
+    __slots__ = ("terms",)
+
+    def __init__(self, terms):
+        self.terms = {k: c for k, c in terms.items() if c != (0, 0)}
+
+    @classmethod
+    def rational(cls, q: Fraction, imaginary: Fraction = Fraction(0)) -> "Radicals":
+        return cls({1: (Fraction(q), Fraction(imaginary))})
+
+    @classmethod
+    def sqrt(cls, value: "Radicals") -> "Radicals | None":
+        """sqrt of a rational (the principal root), else None (not represented)."""
+        if not value.terms:
+            return value
+        if set(value.terms) != {1} or value.terms[1][1] != 0:
+            return None
+        q = value.terms[1][0]
+        n, d = q.numerator * q.denominator, q.denominator  # sqrt(q) = sqrt(n)/d
+        square, free = _square_split(abs(n))
+        if free is None:
+            return None
+        c = Fraction(square, d)
+        return cls({free: (c, Fraction(0)) if n > 0 else (Fraction(0), c)})
+
+    def __add__(self, other):
+        terms = dict(self.terms)
+        for k, (a, b) in other.terms.items():
+            x, y = terms.get(k, (Fraction(0), Fraction(0)))
+            terms[k] = (x + a, y + b)
+        return Radicals(terms)
+
+    def __neg__(self):
+        return Radicals({k: (-a, -b) for k, (a, b) in self.terms.items()})
+
+    def __sub__(self, other):
+        return self + (-other)
+
+    def __mul__(self, other):
+        out = Radicals({})
+        for k, (a, b) in self.terms.items():
+            for m, (c, d) in other.terms.items():
+                square, free = _square_split(k * m)
+                if free is None:
+                    raise _NotExact
+                out = out + Radicals({free: (square * (a * c - b * d), square * (a * d + b * c))})
+        return out
+
+    def inverse(self):
+        if len(self.terms) != 1:
+            raise _NotExact  # only c*sqrt(k) is inverted here; the rest goes numeric
+        ((k, (a, b)),) = self.terms.items()
+        norm = (a * a + b * b) * k  # 1/(c sqrt k) = conj(c) sqrt(k) / (|c|^2 k)
+        return Radicals({k: (a / norm, -b / norm)})
+
+    def __eq__(self, other):
+        return isinstance(other, Radicals) and self.terms == other.terms
+
+    __hash__ = None
+
+
+class _NotExact(Exception):
+    """The expression leaves what Radicals represents: compare numerically."""
+
+
+_SQUARE_SPLIT_LIMIT = 10**12
+
+
+def _square_split(n: int):
+    """(s, f) with n = s^2 * f, f squarefree; (None, None) past the trial-division bound
+    (then the value is compared numerically)."""
+    if n == 0:
+        return 0, 1
+    if n > _SQUARE_SPLIT_LIMIT:
+        return None, None
+    square, free, d = 1, 1, 2
+    while d * d <= n:
+        while n % (d * d) == 0:
+            n //= d * d
+            square *= d
+        if n % d == 0:
+            n //= d
+            free *= d
+        d += 1
+    return square, free * n
+
+
+def exact_value(text: str, imaginary_names=("I",)) -> Radicals | None:
+    """The exact value of a number written without a decimal point, or None where it is
+    not exact or not a sum of square roots of rationals over Q(i) (then: numeric)."""
+    if not isinstance(text, str) or len(text) > _MAX_COORDINATE_CHARS or "." in text:
+        return None
+    try:
+        tree = ast.parse(text.replace("^", "**"), mode="eval")
+        return _exact(tree.body, imaginary_names)
+    except (SyntaxError, _NotExact, ZeroDivisionError):
+        return None
+
+
+def _exact(node, imaginary_names) -> Radicals:
+    if isinstance(node, ast.Constant) and type(node.value) is int:
+        return Radicals.rational(Fraction(node.value))
+    if isinstance(node, ast.Name) and node.id in imaginary_names:
+        return Radicals.rational(Fraction(0), Fraction(1))
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        value = _exact(node.operand, imaginary_names)
+        return -value if isinstance(node.op, ast.USub) else value
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
+            and node.func.id == "sqrt" and len(node.args) == 1 and not node.keywords:
+        root = Radicals.sqrt(_exact(node.args[0], imaginary_names))
+        if root is None:
+            raise _NotExact
+        return root
+    if isinstance(node, ast.BinOp):
+        left, right = _exact(node.left, imaginary_names), _exact(node.right, imaginary_names)
+        if isinstance(node.op, ast.Add):
+            return left + right
+        if isinstance(node.op, ast.Sub):
+            return left - right
+        if isinstance(node.op, ast.Mult):
+            return left * right
+        if isinstance(node.op, ast.Div):
+            if not right.terms:
+                raise ZeroDivisionError
+            return left * right.inverse()
+        if isinstance(node.op, ast.Pow) and set(right.terms) <= {1} \
+                and right.terms.get(1, (0, 0))[1] == 0:
+            e = right.terms.get(1, (Fraction(0), 0))[0]
+            if e.denominator == 1 and 0 <= e <= 64:
+                out = Radicals.rational(Fraction(1))
+                for _ in range(int(e)):
+                    out = out * left
+                return out
+    raise _NotExact
+
+
+def _report_exact(point: dict, k: int) -> Radicals | None:
+    """The exact value of a report point's k-th coordinate: over Q, or over a quadratic
+    field, where mmode writes it in radicals (i, sqrt); else None."""
+    degree = (point.get("field") or {}).get("degree")
+    if degree not in (1, 2):
+        return None
+    return exact_value(point["coordinates"][k], imaginary_names=("i", "I"))
+
+
+def _same_coordinate(point: dict, k: int, expected: str) -> bool:
+    """Exact where both sides are exact, else within COORDINATE_TOLERANCE."""
+    want = exact_value(expected)
+    if want is not None:
+        have = _report_exact(point, k)
+        if have is not None:
+            return have == want
+    return _close(point["numeric"][k], expected)
 
 
 def _numeric(text: str) -> complex:
@@ -185,7 +349,8 @@ def _compare_point(key: str, want: dict, points: list[dict]) -> list[Mismatch]:
     try:
         matches = [p for p in points
                    if len(p["numeric"]) == len(want["coordinates"])
-                   and all(_close(n, c) for n, c in zip(p["numeric"], want["coordinates"]))]
+                   and all(_same_coordinate(p, k, c)
+                           for k, c in enumerate(want["coordinates"]))]
     except CoordinateError as e:
         return [Mismatch(f"{key}.coordinates", want["coordinates"], f"unreadable: {e}")]
     if len(matches) != 1:
