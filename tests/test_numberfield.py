@@ -135,3 +135,20 @@ def test_the_degree_2_pairing_is_by_the_exact_sign_of_the_radical():
     from fractions import Fraction as F
     assert all(r for _, _, r in quadratic_roots([F(-1, 10**60), 0, 1]))
     assert not any(r for _, _, r in quadratic_roots([F(1, 10**60), 0, 1]))
+
+
+@pytest.mark.parametrize("n", [2, 10**6 + 3, (10**6 + 3) ** 2 * 7, 1000003 * 1000033,
+                               (2**61 - 1) * (2**31 - 1), (10**9 + 7) * (10**9 + 9) * 12,
+                               2**89 - 1])
+def test_factors_past_the_trial_division_bound_are_split(n):
+    # sympy's factorint as the independent check; before, a cofactor above 10^6 was
+    # taken for a prime
+    import sympy
+    from mmode.algebra.numberfield import _prime_factors
+    assert _prime_factors(n) == sympy.factorint(n)
+
+
+def test_a_square_factor_past_the_bound_leaves_the_radical():
+    from mmode.algebra.numberfield import squarefree_part
+    p = 1000003
+    assert squarefree_part(p * p * 5) == (p, 5)  # sqrt(5 p^2) = p*sqrt(5)

@@ -26,19 +26,92 @@ def _trim(p):
 
 
 def _prime_factors(n: int) -> dict[int, int]:
-    out, d = {}, 2
-    while d * d <= n and d < 10**6:
+    """n's factorisation: trial division to 10^4, then Miller-Rabin (deterministic
+    below 3.3*10^24 with the first 13 primes as bases; beyond, 13 bases leave a
+    composite called prime with probability under 4^-13) and Pollard-Brent rho within
+    a budget.  A cofactor left unsplit stays as one factor: the scalings and square
+    roots built from it stay exact, only perhaps not the least."""
+    out: dict[int, int] = {}
+    d = 2
+    while d * d <= n and d < 10**4:
         while n % d == 0:
             out[d] = out.get(d, 0) + 1
             n //= d
-        d += 1
-    if n > 1:
-        out[n] = out.get(n, 0) + 1
+        d += 1 if d == 2 else 2
+    todo = [n] if n > 1 else []
+    while todo:
+        m = todo.pop()
+        if m < 10**8 or _probably_prime(m):
+            if m >= 10**8 or all(m % k for k in range(3, math.isqrt(m) + 1, 2)):
+                out[m] = out.get(m, 0) + 1
+                continue
+        factor = _rho(m)
+        if factor is None:  # not split within the budget: kept whole (see above)
+            out[m] = out.get(m, 0) + 1
+        else:
+            todo += [factor, m // factor]
     return out
 
 
+_WITNESSES = (2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41)
+
+
+def _probably_prime(n: int) -> bool:
+    """Miller-Rabin with the bases _WITNESSES (a proof below 3.3*10^24)."""
+    if n < 2:
+        return False
+    for p in _WITNESSES:
+        if n % p == 0:
+            return n == p
+    d, r = n - 1, 0
+    while d % 2 == 0:
+        d, r = d // 2, r + 1
+    for a in _WITNESSES:
+        x = pow(a, d, n)
+        if x in (1, n - 1):
+            continue
+        for _ in range(r - 1):
+            x = x * x % n
+            if x == n - 1:
+                break
+        else:
+            return False
+    return True
+
+
+def _rho(n: int, budget: int = 200_000):
+    """A nontrivial factor of the composite n by Pollard-Brent, or None past budget steps."""
+    if n % 2 == 0:
+        return 2
+    for c in range(1, 8):
+        y, m, g, r, q, steps = 2, 128, 1, 1, 1, 0
+        while g == 1 and steps < budget:
+            x = y
+            for _ in range(r):
+                y = (y * y + c) % n
+            k = 0
+            while k < r and g == 1:
+                ys = y
+                for _ in range(min(m, r - k)):
+                    y = (y * y + c) % n
+                    q = q * abs(x - y) % n
+                g = math.gcd(q, n)
+                k += m
+            r *= 2
+            steps += r
+        if g == n:
+            g = 1
+            while g == 1:
+                ys = (ys * ys + c) % n
+                g = math.gcd(abs(x - ys), n)
+        if 1 < g < n:
+            return g
+    return None
+
+
 def integral_scaling(minpoly) -> int:
-    """The least D > 0 such that a = D*T has an integral monic minimal polynomial."""
+    """The least D > 0 such that a = D*T has an integral monic minimal polynomial
+    (a valid, perhaps not least, D where a denominator's factor could not be split)."""
     p = _trim([Fraction(c) for c in minpoly])
     d = len(p) - 1
     p = [c / p[-1] for c in p]
