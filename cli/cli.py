@@ -130,11 +130,14 @@ WIDE_HELP = ("Terminal report: never wrap the generators [default: wrapped to th
               help="Sample the modes' real points for the pictures even without html or "
                    "--plots, so that 'mmode report' can draw them later (0.3-3 s more).")
 @analysis_options
+@click.option("--cores", type=click.IntRange(min=1), default=None, metavar="N",
+              help="Singular processes at once [default: $MMODE_CORES, else the cores this "
+                   "process may use]. It changes how fast, never what is reported.")
 @click.option("--progress/--no-progress", default=None,
               help="Say on stderr which step runs and how long each took "
                    "[default: when stderr is a terminal].")
 def analyze(spec, output_format, wide, keep_scripts, plots_dir, plot_axes, samples, timeout,
-            max_time, memory_limit, singular_path, decomposition, multiplicity, progress):
+            max_time, memory_limit, singular_path, decomposition, multiplicity, cores, progress):
     """Analyse the mechanism in SPEC (a YAML file, or - for standard input): modes,
     singular points, tangent cones and intersection multiplicities.
 
@@ -148,7 +151,8 @@ def analyze(spec, output_format, wide, keep_scripts, plots_dir, plot_axes, sampl
                          timeout=timeout, max_time=max_time, memory_limit=memory_limit,
                          singular_path=singular_path, decomposition=decomposition,
                          multiplicity=multiplicity, progress=progress, wide=wide,
-                         plots_dir=plots_dir, samples=samples, plot_axes=plot_axes))
+                         plots_dir=plots_dir, samples=samples, plot_axes=plot_axes,
+                         cores=cores))
 
 
 @cli.command()
@@ -291,6 +295,42 @@ def schema():
     """Print the JSON Schema of mechanism specs."""
     from mmode.spec.reader import schema_json
     click.echo(schema_json(), nl=False)
+
+
+@cli.command()
+@click.argument("spec", type=click.Path(dir_okay=False, exists=True, path_type=Path))
+@click.option("--format", "output_format", type=click.Choice(["terminal", "json"]),
+              default="terminal", show_default=True, help="The report on stdout.")
+@click.option("--keep-scripts", type=click.Path(file_okay=False, path_type=Path),
+              help="Write the design step's Singular script and its output into a folder "
+                   "of this run's own under this one.")
+@click.option("--specs-dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Keep the spec of each value analysed here [default: a temporary folder].")
+@click.option("--jobs", "-j", type=click.IntRange(min=1), default=None,
+              help="Values analysed at once [default: the cores].")
+@click.option("--cache-dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Where finished analyses are kept [default: $XDG_CACHE_HOME/mmode].")
+@click.option("--no-cache", is_flag=True, help="Neither read nor write the cache.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
+@analysis_options
+@dask_options
+def design(spec, output_format, keep_scripts, specs_dir, jobs, cache_dir, no_cache, quiet,
+           timeout, max_time, memory_limit, singular_path, decomposition, multiplicity,
+           scheduler, cluster, retries):
+    """The exact values of SPEC's parameter, given as an open range {from: A, to: B},
+    where the c-space changes (a singular fibre, a meeting of modes that changes, the
+    generic modes not specialising), an analysis at each rational one and at a rational
+    inside each interval between them, and where two modes meet tangentially.  One
+    parameter for now (see docs/design.md).
+
+    Exit status as for batch; 2 for bad input."""
+    from mmode.commands.design import run_design_command
+    sys.exit(run_design_command(
+        spec, output_format=output_format, keep_scripts=keep_scripts, specs_dir=specs_dir,
+        jobs=jobs, cache_dir=cache_dir, no_cache=no_cache, quiet=quiet, timeout=timeout,
+        max_time=max_time, memory_limit=memory_limit, singular_path=singular_path,
+        decomposition=decomposition, multiplicity=multiplicity, scheduler=scheduler,
+        cluster=cluster, retries=retries))
 
 
 def main():

@@ -1,0 +1,74 @@
+"""What ``mmode design`` does (issue 25, one parameter): the exact special values of
+the spec's range parameter, an analysis at each rational one and inside each interval,
+the table and the tangential summary, or the JSON of docs/design.md."""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from mmode.commands.run import (_writing, at_the_boundary, batch_options, batch_runner,
+                                keep_folder, say)
+from mmode.errors import EXIT_OK
+
+
+def run_design_command(spec, *, output_format="terminal", keep_scripts=None, specs_dir=None,
+                       jobs=None, cache_dir=None, no_cache=False, quiet=False, timeout=300.0,
+                       max_time=None, memory_limit=None, singular_path=None,
+                       decomposition="auto", multiplicity="auto", scheduler=None,
+                       cluster=None, retries=None, out=None, err=None) -> int:
+    """What `mmode design` does; returns the exit status."""
+    out = out or sys.stdout
+    started = time.monotonic()
+
+    def work():
+        from mmode.batch.output import Progress
+        from mmode.batch.run import exit_status
+        from mmode.design.reading import load_design
+        from mmode.design.run import as_json, run_design, table
+        from mmode.singular import find_singular
+        from mmode.stages.context import Options
+        design_spec = load_design(spec)  # bad input is said before anything runs
+        run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
+                           cache_dir=cache_dir)
+        options = batch_options(timeout=timeout, max_time=max_time, memory_limit=memory_limit,
+                                decomposition=decomposition, multiplicity=multiplicity,
+                                singular_path=singular_path, jobs=jobs, cache_dir=cache_dir,
+                                no_cache=no_cache)
+        keep_dir = keep_folder(keep_scripts, spec)
+        singular = find_singular(singular_path)  # SingularNotFound: exit 3, said once
+        if max_time is not None:
+            singular.deadline = started + max_time
+        if keep_dir is not None:
+            say(f"keeping the design step's scripts in {keep_dir}")
+        engine = Options(singular=singular, timeout=timeout, keep_dir=keep_dir,
+                         progress=None if quiet else say)
+        if not quiet:
+            say(f"design: the special values of {design_spec.parameter}")
+        progress = _Progress(quiet, err)
+        with tempfile.TemporaryDirectory(prefix="mmode-design-") as scratch:
+            design = run_design(Path(spec), options, engine, Path(specs_dir or scratch),
+                                progress, run=run, spec=design_spec)
+        out.write(as_json(design) if output_format == "json" else table(design))
+        return exit_status(design.results) if design.results else EXIT_OK
+
+    return at_the_boundary(_writing(work))
+
+
+class _Progress:
+    """One line on stderr per analysis as it ends (the batch's own Progress needs
+    the count before the special values are known)."""
+
+    def __init__(self, quiet, stream):
+        self.quiet, self.stream = quiet, stream
+
+    def __call__(self, result, done, total):
+        if self.quiet:
+            return
+        from mmode.report.escaping import printable
+        stream = self.stream or sys.stderr
+        stream.write(printable(f"mmode: [{done}/{total}] {result.name}: {result.status} "
+                               f"({result.seconds:.1f} s)") + "\n")
+        stream.flush()
