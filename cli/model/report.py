@@ -107,6 +107,11 @@ class SingularPoint:
     # q -> -q, not computed at this point: {"orbit": the source orbit, "points": its
     # point ids, "negated": [...]}
     carried_from: dict | None = None
+    # The dimension of the kernel of the Jacobian of the spec's equations at the point
+    # (computed exactly over its field), and of the radical's generators where the
+    # equations do not generate the radical (None: not computed, or radical equations).
+    instantaneous_dof: int | None = None
+    instantaneous_dof_radical: int | None = None
 
 
 @dataclass
@@ -158,7 +163,7 @@ class Report:
             # written where they say something (a generic point on a section): reports
             # without them read back to the same text
             for key in ("section", "section_planes", "second_section_agrees", "orbit_images",
-                        "carried_from"):
+                        "carried_from", "instantaneous_dof", "instantaneous_dof_radical"):
                 if point[key] in (None, []):
                     del point[key]
         return data

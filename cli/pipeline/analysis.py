@@ -11,6 +11,7 @@ it received:
     analyse_points       -> LocalResults       (local.py)
     confirm_multiplicities -> Confirmations    (confirm.py, pairs over number fields)
     certify_real_motions, certify_real_points -> RealFacts   (real.py)
+    instantaneous_dof    -> Mobility           (mobility.py, at the singular points)
     sample_for_pictures  -> Samples            (sampling.py, only for plots)
 
 then ``assemble.build_report`` makes the Report.  ``analyze`` runs them, owns the
@@ -29,6 +30,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from mmode.stages import confirm
+from mmode.stages import mobility
 from mmode.stages import real
 from mmode.stages import rotations
 from mmode.pipeline.assemble import build_report
@@ -103,6 +105,10 @@ STAGES = (
           lambda ctx, o: real.certify_real_motions(ctx, o.decomposition, o.local)),
     Stage("certify_real_points", "real points of the remaining modes", "real",
           lambda ctx, o: real.certify_real_points(ctx, o.decomposition, o.real)),
+    Stage("instantaneous_dof", mobility.STAGE_NAME, "mobility",
+          lambda ctx, o: mobility.instantaneous_dof(ctx, o.decomposition, o.points),
+          wanted=lambda ctx, o: mobility.wanted(o.points), quiet_when_idle=True,
+          missed="the instantaneous DOF at the singular points"),
     Stage("sample_for_pictures", "real points of the modes, for the plots", "samples",
           _sample, wanted=lambda ctx, o: ctx.options.pictures, quiet_when_idle=True),
 )

@@ -40,7 +40,8 @@ def build_report(ctx: Context, outs: Outputs, status: str = "ok",
     local = outs.local
     not_computed += local.not_computed if local else ()
     not_computed += outs.real.not_computed if outs.real else ()
-    for name in ("generators", "local", "confirmations", "real", "samples"):  # stages that stopped
+    for name in ("generators", "local", "confirmations", "real", "mobility",
+                 "samples"):  # stages that stopped
         not_computed += outs.stopped.get(name, ())
     real = outs.real
     return Report(
@@ -133,6 +134,7 @@ def singular_points(ctx: Context, outs: Outputs) -> list[SingularPoint]:
     at = in_force(outs)
     shown = compare_sections(points, at, dict(local.least), ctx.mechanism.variables)
     orbit_images = outs.images.orbits if outs.images else {}
+    mobility = outs.mobility.at if outs.mobility else {}
     out = []
     for number, orbit in enumerate(points.orbits, start=1):
         if orbit.check:
@@ -153,6 +155,9 @@ def singular_points(ctx: Context, outs: Outputs) -> list[SingularPoint]:
                 section_planes=[[ctx.mechanism.variables[i], c] for i, c in source.section],
                 second_section_agrees=view.second_section_agrees if view else None,
                 orbit_images=[] if source.generic_of else list(orbit_images.get(number, ())))
+            if kept in mobility:  # of the point shown (the orbit kept)
+                point.instantaneous_dof = mobility[kept].dof
+                point.instantaneous_dof_radical = mobility[kept].dof_radical
             if facts is not None:
                 point.modes = list(facts.modes)
                 point.multiplicity = facts.multiplicity

@@ -12,8 +12,10 @@ It has its own Jinja environment, autoescaped (not the Singular-script environme
 ``angle_names``: list[str], the joint angles' names (empty without ``angles``);
 ``held``: list[str], per mode what it keeps fixed ('' if nothing read off);
 ``points``: list of {``point``: the JSON point, ``angles``: list[str] (degrees, or
-    empty at a complex point), ``components``: list of {``component``, ``words``: str,
+    empty at a complex point), ``mobility``: str | None (the instantaneous DOF beside
+    the modes' DOF, :func:`mmode.report.text.mobility_words`), ``components``: list of {``component``, ``words``: str,
     real or complex}};
+``mobility_label``: str, what the mobility line at each point says it is;
 ``figures``: {``modes``: data URI | None, ``graph``: data URI | None,
     ``linkages``: list of (label, data URI), ``note``: str | None (why none)};
 ``scripts``: list of {``name``, ``text``, ``output``}, and ``scripts_hint``: str (how
@@ -38,6 +40,7 @@ from mmode.report.escaping import printable
 from mmode.report.interface import Formatter
 from mmode.model.report import Report
 from mmode.report.document import to_json
+from mmode.report.text import MOBILITY_LABEL, mobility_words
 from mmode.report.wording import GLOSSARY, _real_lines_words, carried_words, held_constant, summary
 
 SCRIPTS_HINT = ("The JSON report does not keep the Singular scripts: run `mmode analyze "
@@ -155,11 +158,13 @@ class HtmlFormatter(Formatter):
                 "angles": ["%.4g°" % a["degrees"] for a in angles] if p.real else [],
                 "carried": carried_words(point["carried_from"]) if point.get("carried_from")
                 else None,
+                "mobility": mobility_words(report, p),
                 "components": [{"component": asdict(c),
                                 "words": _cone_words(c, report.variables, p)} for c in comps]})
         return html_environment().get_template("report.html.j2").render(
             report=data, summary=summary(report), glossary=GLOSSARY,
             angle_names=[angle_name(pair) for pair in report.angles], points=points,
+            mobility_label=MOBILITY_LABEL,
             held=[held_constant(report, m) for m in report.modes],
             figures=figures, scripts=kept_scripts(self.scripts_dir),
             scripts_hint=SCRIPTS_HINT)

@@ -57,6 +57,30 @@ def _pair_label(im, report=None) -> str:
     return f"V{im.modes[0]} and V{im.modes[1]}"
 
 
+MOBILITY_LABEL = "Mobility (kernel of the equations' Jacobian at the point)"
+
+
+def mobility_words(report: Report, point) -> str | None:
+    """The instantaneous DOF beside the DOF of the modes through the point ("2
+    instantaneous DOF; modes V1, V2 of 1 DOF each pass"); None where not computed."""
+    dof = point.instantaneous_dof
+    if dof is None:
+        return None
+    words = f"{dof} instantaneous DOF"
+    if point.instantaneous_dof_radical is not None:
+        words += (f", {point.instantaneous_dof_radical} of the radical (the equations do not "
+                  "generate it)")
+    dims = [(m, report.modes[m - 1].dimension) for m in point.modes]
+    if len(dims) == 1:
+        words += f"; mode V{dims[0][0]} of {dims[0][1]} DOF passes"
+    elif dims and len({d for _, d in dims}) == 1:
+        words += (f"; modes {', '.join(f'V{m}' for m, _ in dims)} of {dims[0][1]} DOF "
+                  "each pass")
+    elif dims:
+        words += f"; modes {', '.join(f'V{m} ({d} DOF)' for m, d in dims)} pass"
+    return words
+
+
 class _TextFormatter(Formatter):
     """Shared layout of the terminal and Markdown reports."""
 
@@ -181,6 +205,9 @@ class _TextFormatter(Formatter):
                 out += ["", self.subheading.format(self._orbit_title(points, p))]
                 if p.generic_point_of:
                     out += _generic_point_lines(report, p)
+                mobility = mobility_words(report, p)
+                if mobility:
+                    out.append(f"{MOBILITY_LABEL}: {mobility}")
                 mults = ", ".join(f"e(V{m}) = {e}" for m, e in p.mode_multiplicities.items())
                 if p.multiplicity is not None:
                     of = (f" along S{p.generic_point_of} (of V ∩ L at the point)"

@@ -59,6 +59,10 @@ point and a loop in Singular over the pairs; results of the k-th point printed a
 ``sample.sing.j2`` (real points of the modes for the pictures, cli/sampling.py)
     names, modes: list[{prime, probes}], sections: list[(mode index, section index,
     planes)], candidates
+``mobility.sing.j2`` (the instantaneous DOF at the singular points, cli/stages/mobility.py)
+    names, equations: list[str] (the spec's), radical: list[str] (the radical's
+    generators; empty where they are not asked), points: list[{minpoly: str | None,
+    coordinates: list[str]}] (each orbit's, in the parameter ``a``)
 Every template also gets step: str, mmode_version: str and rerun: str (the command that
 re-runs the kept script by hand; ``_base.sing.j2``), and the global prelude (the lines
 every script begins with, :data:`mmode.singular.PRELUDE`: warm starts feed them early).

@@ -76,6 +76,12 @@ class OrbitsContext(_Every):
     signs: list
 
 
+class MobilityContext(_Every):
+    equations: list[str]
+    radical: list[str]
+    points: list
+
+
 class SampleContext(_Every):
     modes: list
     sections: list
@@ -89,6 +95,7 @@ CONTEXTS: dict[str, type] = {
     "local.sing.j2": LocalContext,
     "orbits.sing.j2": OrbitsContext,
     "sample.sing.j2": SampleContext,
+    "mobility.sing.j2": MobilityContext,
 }
 
 

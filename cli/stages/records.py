@@ -192,6 +192,24 @@ class Samples:
 
 
 @dataclass(frozen=True)
+class PointMobility:
+    """The instantaneous DOF at one orbit (the same at each conjugate point): the
+    dimension of the kernel of the Jacobian of the spec's equations there, and of the
+    radical's generators (None: the equations generate the radical, or it is unknown)."""
+
+    dof: int
+    dof_radical: int | None = None
+
+
+@dataclass(frozen=True)
+class Mobility:
+    """instantaneous_dof: the instantaneous DOF at each orbit (keys: indices into
+    Points.orbits)."""
+
+    at: Mapping = field(default_factory=lambda: EMPTY)  # orbit index -> PointMobility
+
+
+@dataclass(frozen=True)
 class Outputs:
     """Every stage's output so far (None: the stage did not run or did not finish)."""
 
@@ -203,5 +221,6 @@ class Outputs:
     confirmations: Confirmations | None = None
     real: RealFacts | None = None
     samples: Samples | None = None
+    mobility: Mobility | None = None
     # what each stage that stopped did not reach (Outputs field -> notes)
     stopped: Mapping = field(default_factory=lambda: EMPTY)
