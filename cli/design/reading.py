@@ -127,8 +127,9 @@ def _parametric(root, filename, mechanism, name, knode) -> list[Poly]:
             out.append(parse_polynomial(text, names, constants))
         except ExprError as e:
             where = place(filename, nodes[i]) if i < len(nodes) else place(filename, knode)
+            column = f" (column {e.column} of the equation)" if e.column else ""
             problems.append(f"{where}: equations[{i}]: not polynomial in the design parameter "
-                            f"'{name}': {e}")
+                            f"'{name}': {e}{column}")
     if problems:
         raise SpecError(problems)
     last = len(names) - 1

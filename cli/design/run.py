@@ -66,10 +66,10 @@ def facts(result: SpecResult | None) -> dict | None:
     for p in report.get("singular_points", []):
         if p.get("generic_point_of") is not None:
             continue
-        count = (p.get("field") or {}).get("degree") or 1
-        for i in p.get("intersection_multiplicities") or []:
-            meetings.append({"modes": list(i.get("modes") or []), "value": i.get("value"),
-                             "tangential": bool(i.get("tangential")), "points": count})
+        for i in p.get("intersection_multiplicities") or []:  # an entry is one point
+            meetings.append({"point": p.get("id"), "modes": list(i.get("modes") or []),
+                             "value": i.get("value"), "tangential": bool(i.get("tangential")),
+                             "points": 1})
     out["meetings"] = meetings
     out["real_motions"] = sum(bool(m.get("real_motion")) for m in report.get("modes", []))
     out["real_singular_points"] = sum(bool(p.get("real")) for p in report.get("singular_points", [])

@@ -1,0 +1,205 @@
+"""mmode design (issue 25, one parameter): the exact special values of a range
+parameter, an analysis at each and inside each interval, bad input.
+
+Expected values are independent of mmode: the 4-bar's from Kapovich-Millson (a
+polygon with sides 1, l2, 1, 1 is singular exactly where a signed sum of the sides
+vanishes), the slot's from plane geometry (two circles with centres sqrt(2) apart are
+tangent where sqrt(2) = r +- 1; see the specs' descriptions), checked with sympy."""
+
+import json
+from fractions import Fraction as F
+from itertools import product
+
+import pytest
+import sympy
+
+from conftest import ROOT
+from mmode.cli import cli
+from mmode.commands.design import run_design_command
+from mmode.design.reading import load_design, simplest_between
+from mmode.design.values import samples, special_values
+from mmode.errors import SpecError
+
+DESIGNS = ROOT / "mechanisms" / "designs"
+FOUR_BAR = DESIGNS / "four-bar-coupler-range.yaml"
+SLOT = DESIGNS / "slot-circles-radius.yaml"
+
+
+def kapovich_millson(low, high):
+    """Coupler lengths l2 in (low, high) where 1 +- l2 +- 1 +- 1 = 0, and l2 = 0, where
+    the coupler has no length (by hand: link 2's angle is then free, and the c-space is
+    two circles, the two closures of the rigid triangle c1 + c3 = 1, s1 + s3 = 0)."""
+    values = {F(0)} if low < 0 < high else set()
+    for a, b, c in product((1, -1), repeat=3):
+        l2 = -(1 + a * 1 + b * 1) * c  # 1 + c*l2 + a + b = 0
+        if low < l2 < high:
+            values.add(F(l2))
+    return sorted(values)
+
+
+@pytest.mark.parametrize("low, high, expected", [
+    (F(0), F(1), F(1, 2)), (F(1), F(3), F(2)), (F(3), F(10), F(4)), (F(1, 8), F(1), F(1, 2)),
+    (F(-3, 2), F(-1, 3), F(-1)), (F(7, 3), F(12, 5), F(19, 8)), (F(1), F(2), F(3, 2)),
+    (F(-1), F(1), F(0)), (F(9, 8), F(3, 2), F(4, 3))])
+def test_the_simplest_rational_between(low, high, expected):
+    got = simplest_between(low, high)
+    assert low < got < high
+    # no rational of a smaller denominator lies between
+    assert not any(low < F(n, d) < high for d in range(1, got.denominator)
+                   for n in range(int(low * d) - 1, int(high * d) + 2))
+    if expected is not None:
+        assert got == expected
+
+
+def test_algebraic_values_are_ordered_and_separated_exactly():
+    """The slot's factors (hand-derived: r^2 + 2r - 1, r^2 - 2r - 1, r^2 - 4r + 2, r^2 - 2,
+    r^2 - 3, and r), checked against sympy's exact real roots."""
+    factors = {"pair.1.2.meeting": [[-1, 2, 1], [-1, -2, 1]],
+               "mode.2.singular": [[2, -4, 1], [-2, 0, 1], [0, 1]],
+               "pair.1.2.bad": [[-3, 0, 1]]}
+    values, ends = special_values(factors, F(0), F(4))
+    r = sympy.Symbol("r")
+    expected = sorted((root for polys in factors.values() for f in polys
+                       for root in sympy.real_roots(sum(c * r**i for i, c in enumerate(f)))
+                       if 0 < root < 4), key=lambda e: float(e))
+    assert len(values) == len(expected) == 6
+    for v, root in zip(values, expected):
+        assert v.low < root < v.high  # exact comparisons in sympy
+        assert sympy.simplify(sympy.sympify(v.text()) - root) == 0
+    for v, w in zip(values, values[1:]):
+        assert v.high <= w.low
+    assert ends == [F(0)]
+    for left, right, sample in samples(values, F(0), F(4)):
+        lo = 0 if isinstance(left, F) else sympy.sympify(left.text())
+        hi = 4 if isinstance(right, F) else sympy.sympify(right.text())
+        assert lo < sympy.Rational(sample.numerator, sample.denominator) < hi
+
+
+def _spec(tmp_path, parameters, equations="[c1 + l2*c2 + c3 - 1, s1 + l2*s2 + s3]"):
+    spec = tmp_path / "d.yaml"
+    spec.write_text("name: t\nvariables: [c1, s1, c2, s2, c3, s3]\n"
+                    "angles: [[c1, s1], [c2, s2], [c3, s3]]\n"
+                    f"parameters:\n{parameters}\nequations: {equations}\n")
+    return spec
+
+
+@pytest.mark.parametrize("parameters, equations, message", [
+    ("  l2: {from: 1, to: 1}", None,
+     "5:7: parameters.l2: the range is empty: from (1) must be less than to (1)"),
+    ("  l2: {from: 3, to: 1/2}", None,
+     "5:7: parameters.l2: the range is empty: from (3) must be less than to (1/2)"),
+    ("  l2: {from: 0, to: 2, step: 1/4}", None,
+     "5:7: parameters.l2: a range with a step is a grid for 'mmode sweep'; 'mmode design' "
+     "takes the open interval {from: A, to: B}"),
+    ("  l2: [1, 2]", None,
+     "5:7: parameters.l2: a list of values is a grid for 'mmode sweep'; 'mmode design' "
+     "takes the open interval {from: A, to: B}"),
+    ("  l2: {from: 0, to: x}", None,
+     "5:21: parameters.l2.to: 'x' is not an exact rational (write 1/2, -3, 5/4 or 0.25)"),
+    ("  l2: 2", None, "5:3: parameters: nothing to design: give one parameter an open range, "
+                      "e.g. l2: {from: 0, to: 10}"),
+    ("  l2: {from: 0, to: 10}\n  k: {from: 1, to: 2}", None,
+     "6:3: parameters: 2 parameters with ranges: 'mmode design' takes one parameter for now "
+     "(two or more are not supported yet)"),
+    ("  l2: {from: 0, to: 10}", "[c1 + c2 + c3 - 1, s1 + s2 + s3]",
+     "5:3: parameters.l2: the design parameter is in no equation (nothing depends on it)"),
+    ("  l2: {from: 0, to: 10}", "[c1 + c2/l2 + c3 - 1, s1 + l2*s2 + s3]",
+     "6:13: equations[0]: not polynomial in the design parameter 'l2': division by a "
+     "non-constant is not polynomial (column 8 of the equation)"),
+])
+def test_bad_design_input_is_one_clear_line(tmp_path, capsys, parameters, equations, message):
+    spec = _spec(tmp_path, parameters, *(() if equations is None else (equations,)))
+    with pytest.raises(SpecError) as e:
+        load_design(spec)
+    assert e.value.problems == [f"{spec}:{message}"]
+    # and through the command: one line, exit 2, nothing on stdout, no Singular run
+    assert run_design_command(spec, quiet=True, no_cache=True) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.strip().splitlines() == [f"mmode: {spec}:{message}"]
+
+
+def test_the_spec_is_checked_as_every_spec_is(tmp_path):
+    spec = _spec(tmp_path, "  l2: {from: 0, to: 10}", "[c1 + l2*c2 + c3 - 1, s1 + q*s2]")
+    with pytest.raises(SpecError) as e:
+        load_design(spec)
+    assert e.value.problems == [f"{spec}:6:12: equations[1]: undefined symbol 'q' "
+                                "(column 6 of the equation)"] or \
+        all(p.startswith(f"{spec}:6:") for p in e.value.problems)
+
+
+def _discriminant(spec_path):
+    from mmode.design.discriminant import compute
+    from mmode.singular import find_singular
+    from mmode.stages.context import Options
+    spec = load_design(spec_path)
+    return spec, compute(spec, Options(singular=find_singular(None), timeout=60))
+
+
+@pytest.mark.singular
+@pytest.mark.parametrize("low, high", [(F(0), F(10)), (F(3, 7), F(29, 7)),
+                                       (F(-5, 3), F(17, 13))])
+def test_the_four_bars_special_values_are_kapovich_millsons(tmp_path, low, high):
+    """Also on ranges whose ends are no nice values: 1 and 3 lie on no grid."""
+    from mmode.algebra.polynomials import fraction_text
+    spec_path = tmp_path / "fb.yaml"
+    spec_path.write_text(FOUR_BAR.read_text().replace(
+        "{from: 0, to: 10}", f"{{from: {fraction_text(low)}, to: {fraction_text(high)}}}"))
+    spec, disc = _discriminant(spec_path)
+    values, _ = special_values(disc.factors, spec.low, spec.high)
+    assert all(v.rational for v in values)
+    assert [v.value for v in values] == kapovich_millson(low, high)
+    # by hand: the whole c-space's discriminant is (l2-1)(l2-3)(l2+1)(l2+3)
+    assert sorted(disc.factors["whole.singular"]) == sorted([[-1, 1], [-3, 1], [1, 1], [3, 1]])
+    assert [m["dimension"] for m in disc.modes] == [1]
+
+
+@pytest.mark.singular
+def test_the_slot_values_are_algebraic_and_exact():
+    spec, disc = _discriminant(SLOT)
+    values, _ = special_values(disc.factors, spec.low, spec.high)
+    s2 = sympy.sqrt(2)
+    expected = {s2 - 1: "pair.1.2.meeting", s2 + 1: "pair.1.2.meeting",
+                2 - s2: "mode.2.singular", 2 + s2: "mode.2.singular", s2: "mode.2.singular"}
+    found = {sympy.nsimplify(sympy.sympify(v.text())): v for v in values}
+    for value, reason in expected.items():
+        v = found[sympy.nsimplify(value)]
+        assert v.low < value < v.high and reason in v.reasons
+        r = sympy.Symbol("r")
+        assert sympy.Poly(sum(c * r**i for i, c in enumerate(v.minpoly)), r) == \
+            sympy.Poly(sympy.minimal_polynomial(value, r), r)
+    extra = [v for value, v in found.items() if value not in
+             {sympy.nsimplify(e) for e in expected}]
+    # the one candidate beside them: sqrt(3), where the generic meeting's basis does not
+    # specialise (the slot spec's description says why)
+    assert [v.text() for v in extra] == ["sqrt(3)"] and extra[0].reasons == ["pair.1.2.bad"]
+
+
+@pytest.mark.singular
+@pytest.mark.slow
+def test_design_of_the_four_bar_end_to_end(tmp_path, capsys):
+    status = run_design_command(FOUR_BAR, output_format="json", no_cache=True, quiet=True,
+                                specs_dir=tmp_path / "specs")
+    assert status == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [s["values"] for s in data["special_values"]] == [{"l2": "1"}, {"l2": "3"}]
+    assert [s["numeric"] for s in data["special_values"]] == [{"l2": 1.0}, {"l2": 3.0}]
+    at1, at3 = (s["facts"] for s in data["special_values"])
+    # the paper's Sec. 3.2: three modes meeting transversally at three points
+    assert at1["modes"] == 3 and at1["singular_points"] == 3
+    assert sorted(m["value"] for m in at1["meetings"]) == [1, 1, 1]
+    assert not any(m["tangential"] for m in at1["meetings"])
+    # the folded configuration is the only real one
+    assert at3["real_motions"] == 0 and at3["real_singular_points"] == 1
+    assert [c["interval"]["l2"] for c in data["cells"]] == [["0", "1"], ["1", "3"],
+                                                            ["3", "10"]]
+    for cell in data["cells"]:
+        assert cell["facts"]["modes"] == 1 and cell["facts"]["singular_points"] == 0
+        assert cell["report"]["status"] == "ok"
+    assert [c["facts"]["real_motions"] for c in data["cells"]] == [1, 1, 0]
+    assert all(s["what_changes"] for s in data["special_values"])
+    assert data["tangential"].startswith("Smooth transitions: no tangential meeting")
+
+
+def test_the_command_is_registered():
+    assert "design" in cli.commands
