@@ -58,7 +58,7 @@ def test_kept_scripts_rerun_by_hand_give_the_same_numbers(tmp_path):
     # minAssChar leads the race; minAssGTZ joins only if it has not finished within
     # decompose.HEAD_START (on the 4-bar it has, unless the machine is very busy)
     names = [s.name for s in scripts if s.name != "01-decompose-minAssGTZ.sing"]
-    assert names[:2] == ["01-decompose-minAssChar.sing", "02-points.sing"]
+    assert names[:3] == ["01-decompose-minAssChar.sing", "02-symmetries.sing", "03-points.sing"]
     # The 4-bar's three points: one process per core, not one per point.
     point_runs = [s.name for s in scripts if re.match(r"\d+-point\d", s.name)]
     assert len(point_runs) == min(3, len(os.sched_getaffinity(0)))

@@ -92,7 +92,7 @@ def test_a_missing_method_of_a_pair_is_a_failed_step():
     case = GOLDEN / "cusp-and-tangent-circle"
 
     def no_method(step, answer):
-        if step == "05-point2":
+        if step == "06-point2":
             return answer(_without("@@R p1.pair.1.2.method "))
         return answer()
 
@@ -107,7 +107,7 @@ def test_a_missing_rees_bound_of_a_pair_through_the_point_is_a_failed_step():
     case = GOLDEN / "cusp-and-tangent-circle"
 
     def no_bound(step, answer):
-        if step == "05-point2":
+        if step == "06-point2":
             return answer(_without("@@R p1.pair.1.2.rees_bound "))
         return answer()
 

@@ -46,22 +46,25 @@ def test_every_golden_replay_gives_its_recorded_report_whatever_the_core_count(c
 
 
 def test_the_seed_of_a_point_is_its_orbits_number_not_its_place_in_a_batch():
-    """The dyad's orbits 1 and 3 share a process (04-point1+3): orbit 3 is its second
+    """The dyad's orbits 1 and 3 share a process (05-point1+3): orbit 3 is its second
     point, yet its random choices are seeded by its own number, as where it runs alone
     (the local and the confirm stage render the same seed for an orbit)."""
     from mmode.stages.context import Context, Options
     from mmode.stages.decompose import decompose
     from mmode.stages.local import point_context
     from mmode.stages.points import find_points
+    from mmode.stages.group import find_symmetries
     case = GOLDEN / "contact-order-3-dyad-in-a-slot"
     ctx = Context(load_spec(case / "spec.yaml"),
                   Options(Singular("replay"), runner=Replay.of_recording(case / "recorded")))
-    points = find_points(ctx, decompose(ctx))
+    dec = decompose(ctx)
+    find_symmetries(ctx)  # step 02, as in the analysis
+    points = find_points(ctx, dec)
     assert len(points.orbits) == 3
     seeds = [point_context(ctx, o, number=k + 1)["seed"] for k, o in enumerate(points.orbits)]
     assert seeds == [1, 2, 3]
     script = (case / "recorded" / "scripts.json").read_text()
-    assert "04-point1+3" in script  # the batch this test is about
+    assert "05-point1+3" in script  # the batch this test is about
 
 
 def test_a_race_none_of_whose_steps_was_recorded_is_a_failed_step_not_a_traceback():

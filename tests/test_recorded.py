@@ -219,7 +219,7 @@ def test_a_limit_at_one_point_lists_the_pairs_left_to_the_modular_route():
     from mmode.errors import SingularTimeout
 
     def q1_times_out(step, answer):
-        if step.startswith("04-point1"):
+        if step.startswith("05-point1"):
             raise SingularTimeout(step, 300.0)
         return answer()
 
@@ -240,7 +240,7 @@ def test_an_unreadable_point_output_lists_the_points_not_read():
 
     def cone_missing(step, answer):
         result = answer()
-        if step != "05-point2":
+        if step != "06-point2":
             return result
         text = (case / "recorded" / f"{step}.out").read_text()
         text = "\n".join(line for line in text.splitlines()
@@ -250,4 +250,4 @@ def test_an_unreadable_point_output_lists_the_points_not_read():
     report = _replayed_with(case, cone_missing)
     assert report.status == "failed"
     assert [line for line in report.not_computed if "not read" in line] == [
-        "the local analysis at the points not read before step 05-point2, point 1 failed"]
+        "the local analysis at the points not read before step 06-point2, point 1 failed"]

@@ -167,7 +167,7 @@ def test_a_step_that_fails_midway_writes_what_finished_and_exits_3(capsys, monke
         "the singular points and the local analysis there",
         "the coordinates of the points of the dimension-0 parts and the local analysis there"]
     assert [p["dimension"] for p in report["singular_set"]] == [0]  # the prime, unsplit
-    assert captured.err.count("\n") == 1 and "02-points" in captured.err
+    assert captured.err.count("\n") == 1 and "03-points" in captured.err
     assert "garbage in its output" in captured.err
 
 
@@ -223,7 +223,8 @@ def test_error_lines_escape_what_the_spec_put_in_them(tmp_path, capsys):
     assert "\x1b" not in err and "\u202e" not in err and "\a" not in err
     assert err == (f"mmode: {spec}:4:1: 'k\\x1b]0;pwned\\x07k\\u202e': unknown key "
                    "(known keys: name, description, source, variables, angles, rotations, "
-                   "parameters, equations, planar_linkage, drawing, expected)\n")
+                   "symmetries, parameters, equations, planar_linkage, spatial_linkage, "
+                   "drawing, expected)\n")
 
 
 @pytest.mark.singular

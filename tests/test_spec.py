@@ -21,7 +21,8 @@ def problems(name):
 @pytest.mark.parametrize("fixture, expected", [
     ("unknown-key.yaml",
      ["F:4:1: equation: unknown key (known keys: name, description, source, variables, "
-      "angles, rotations, parameters, equations, planar_linkage, drawing, expected)"]),
+      "angles, rotations, symmetries, parameters, equations, planar_linkage, "
+      "spatial_linkage, drawing, expected)"]),
     ("undefined-symbol.yaml", ["F:5:5: equations[1]: undefined symbol 'z' (column 5 of the equation)"]),
     ("duplicate-variable.yaml", ["F:2:19: variables[2]: duplicate variable 'x'"]),
     ("non-polynomial-term.yaml",
@@ -196,8 +197,8 @@ def test_schema_and_semantic_problems_together():
      "t.yaml:2:9: YAML error: duplicate YAML anchor &a"),
     ('name: t\nvariables: [x]\nequations: [x]\n"a\\nb\\e[2J": 1\n',
      "t.yaml:4:1: 'a\\nb\\x1b[2J': unknown key (known keys: name, description, source, "
-     "variables, angles, rotations, parameters, equations, planar_linkage, drawing, "
-     "expected)"),
+     "variables, angles, rotations, symmetries, parameters, equations, planar_linkage, "
+     "spatial_linkage, drawing, expected)"),
 ])
 def test_yaml_problems_are_one_line_with_line_and_column(text, expected):
     assert text_problems(text)[0] == expected

@@ -149,6 +149,10 @@ class Report:
     # [cos, sin] variable pairs: the spec's declared angles (and planar_linkage bodies)
     angles: list = field(default_factory=list)
     mmode_version: str | None = None  # of the run that made a report read back from JSON
+    # The signed permutations of the variables found to map the constraint ideal onto
+    # itself: {"generators": [text, ...], "order": N, "candidates_tested": k,
+    # "search_cut": bool}; None: not computed (or a report written before it was).
+    symmetries: dict | None = None
 
     def stored(self) -> dict:
         """The stored fields as JSON data (no derived view)."""
@@ -157,6 +161,8 @@ class Report:
                 "mmode_version": fields_.pop("mmode_version") or _version()}
         data.update(fields_)
         data["angles"] = [list(pair) for pair in self.angles]
+        if data["symmetries"] is None:
+            del data["symmetries"]  # not computed: old reports read back the same
         for part in data["singular_set"]:
             part.pop("ideal", None)  # internal polynomials, shown as generators
         for point in data["singular_points"]:

@@ -5,6 +5,7 @@ the stages before it to a frozen record of its own (facts.py), changing nothing
 it received:
 
     decompose            -> Decomposition      (decompose.py)
+    find_symmetries      -> Symmetries         (group.py, the equations' signed permutations)
     count_operation_modes -> OperationImages   (rotations.py, with rotations:)
     find_points          -> Points             (points.py)
     few_generators       -> Generators         (local.py, once for every point script)
@@ -30,6 +31,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from mmode.stages import confirm
+from mmode.stages import group
 from mmode.stages import mobility
 from mmode.stages import real
 from mmode.stages import rotations
@@ -82,6 +84,8 @@ def _sample(ctx: Context, outs: Outputs) -> Samples:
 STAGES = (
     Stage("decompose", "motion modes, singular loci, where modes meet", "decomposition",
           lambda ctx, o: decompose(ctx)),
+    Stage("find_symmetries", group.STAGE_NAME, "symmetries",
+          lambda ctx, o: group.find_symmetries(ctx), missed=group.NOT_COMPUTED),
     Stage("count_operation_modes", rotations.STAGE_NAME, "images",
           lambda ctx, o: rotations.count_operation_modes(
               ctx, o.decomposition, zero_dimensional_as_parts="decomposition" in o.stopped),

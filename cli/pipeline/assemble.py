@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from mmode.stages import group
 from mmode.stages import rotations
 from mmode.stages.context import Context
 from mmode.spec.drawing import mechanism_json
@@ -32,6 +33,8 @@ def build_report(ctx: Context, outs: Outputs, status: str = "ok",
     shown_as_parts = [KEPT_AS_PARTS] if dec and dec.zero_dimensional and not points_found else []
     if "decomposition" in outs.stopped:  # said before the operation modes counted after it
         not_computed += shown_as_parts
+    not_computed += outs.symmetries.not_computed if outs.symmetries else ()
+    not_computed += outs.stopped.get("symmetries", ())
     not_computed += images.not_computed if images else ()
     not_computed += outs.stopped.get("images", ())
     not_computed += outs.stopped.get("points", ())
@@ -59,7 +62,8 @@ def build_report(ctx: Context, outs: Outputs, status: str = "ok",
                  "singular_locus": _singular_locus_method(dec),
                  "points": "primitive element and shape lemma over Q"},
         message=message or (real.message if real else None), not_computed=not_computed,
-        angles=[list(pair) for pair in m.angles])
+        angles=[list(pair) for pair in m.angles],
+        symmetries=group.symmetries_report(m, outs.symmetries))
 
 
 def _ideal(ctx: Context, dec: Decomposition | None) -> dict:

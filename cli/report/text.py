@@ -9,7 +9,7 @@ from mmode.report.interface import Formatter
 from mmode.model.report import Report
 from mmode.report.operation_modes import operation_modes, part_classes, rotation_groups
 from mmode.report.wording import (GLOSSARY, REAL_NOTES, _real_lines_words, carried_words, held_constant,
-                      plural, rotations_line, same_pose, summary)
+                      plural, rotations_line, same_pose, summary, symmetries_line)
 
 
 def _verdict(im) -> str:
@@ -126,6 +126,9 @@ class _TextFormatter(Formatter):
                     f"{'prime' if ideal['prime'] else 'not prime'} (radical: no component "
                     "counted twice; prime: a single mode); "
                     f"c-space dimension {ideal['dimension']}"]
+        symmetries = symmetries_line(report)
+        if symmetries:
+            out += ["", self.text(symmetries)]
         if report.modes:
             out += ["", self.subheading.format(f"Motion modes ({len(report.modes)}, "
                                                "irreducible over Q)")]

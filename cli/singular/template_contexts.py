@@ -76,6 +76,11 @@ class OrbitsContext(_Every):
     signs: list
 
 
+class SymmetriesContext(_Every):
+    equations: list[str]
+    candidates: list
+
+
 class MobilityContext(_Every):
     equations: list[str]
     radical: list[str]
@@ -95,6 +100,7 @@ CONTEXTS: dict[str, type] = {
     "local.sing.j2": LocalContext,
     "orbits.sing.j2": OrbitsContext,
     "sample.sing.j2": SampleContext,
+    "symmetries.sing.j2": SymmetriesContext,
     "mobility.sing.j2": MobilityContext,
 }
 

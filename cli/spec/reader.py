@@ -21,6 +21,7 @@ from mmode.spec.linkage import linkage_drawing, loop_equations
 from mmode.spec.spatial import spatial_loop_equations
 from mmode.algebra.polynomials import Budget, ExprError, Poly, exact_rational, format_poly, shown
 from mmode.algebra.expressions import parse_polynomial
+from mmode.algebra.signed import parse_signed
 from mmode.spec.schema import (DRAWING_SCHEMA, MAX_EQUATIONS, MAX_VARIABLES, SPEC_SCHEMA, Validator,
                           schema_json)
 from mmode.spec.yamlmarks import MAX_YAML_DEPTH, MAX_YAML_NODES, Locator, compose, place, plain_data
@@ -51,6 +52,9 @@ class Mechanism:
     rotations: list[tuple[str, ...]] = field(default_factory=list)
     rotations_added: list[bool] = field(default_factory=list)
     rotation_places: list[str] = field(default_factory=list)  # FILE:LINE:COL of each group
+    # The spec's symmetries: (algebra.signed.SignedPermutation), checked after Singular ran
+    symmetries: list = field(default_factory=list)
+    symmetry_places: list[str] = field(default_factory=list)  # FILE:LINE:COL of each
     parameters: dict[str, Fraction] = field(default_factory=dict)
     expected: dict = field(default_factory=dict)
     path: str = ""
@@ -204,6 +208,15 @@ def _parse_tree(root, filename: str) -> Mechanism:
     rotations = _rotation_groups(raw.get("rotations") or [], seen if variables_ok else None,
                                  {n for pair in angles for n in pair}, err)
 
+    symmetries = []
+    for i, text in enumerate(raw.get("symmetries") or [] if variables_ok else []):
+        if text is None:
+            continue
+        try:
+            symmetries.append(parse_signed(text, variables))
+        except ValueError as e:
+            err(("symmetries", i), str(e))
+
     equations, texts = [], []
     if generated:
         equations = list(generated)
@@ -255,7 +268,10 @@ def _parse_tree(root, filename: str) -> Mechanism:
                      expected=raw.get("expected") or {}, path=filename, drawing=drawing,
                      rotations=rotations, rotations_added=added,
                      rotation_places=[place(filename, locate(("rotations", i)))
-                                      for i in range(len(rotations))])
+                                      for i in range(len(rotations))],
+                     symmetries=symmetries,
+                     symmetry_places=[place(filename, locate(("symmetries", i)))
+                                      for i in range(len(symmetries))])
 
 
 def _rotation_groups(raw_groups, declared, in_angles, err) -> list[tuple[str, ...]]:

@@ -94,6 +94,15 @@ SPEC_SCHEMA = {
                             "that polynomial up to a constant factor. Operation modes are then "
                             "counted once for q and -q."),
         },
+        "symmetries": {
+            "type": "array", "maxItems": 16,
+            "items": {"type": "string", "maxLength": 2000},
+            "description": ("Signed permutations of the variables that map the equations' ideal "
+                            "onto itself, where mmode's search may not find them: cycles "
+                            "'(c1 c2)(s1 s2)', sign changes 's1 -> -s1', arrows 'a -> b, b -> -a' "
+                            "(variables not named are fixed). Each is checked exactly; one that "
+                            "is not a symmetry is an error."),
+        },
         "parameters": {
             "type": "object",
             "additionalProperties": {"type": ["integer", "number", "string"], "pattern": f"^{_RATIONAL}$"},

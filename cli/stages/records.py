@@ -79,6 +79,19 @@ class OperationImages:
 
 
 @dataclass(frozen=True)
+class Symmetries:
+    """find_symmetries: generators of the group of signed permutations of the variables
+    found to map the constraint ideal onto itself (algebra.signed.SignedPermutation),
+    its order, the candidates tested, whether the search was cut at its caps."""
+
+    generators: tuple = ()
+    order: int = 1
+    tested: int = 0
+    cut: bool = False
+    not_computed: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class Located:
     """One point of an orbit, with its coordinates (exact and numeric)."""
 
@@ -214,6 +227,7 @@ class Outputs:
     """Every stage's output so far (None: the stage did not run or did not finish)."""
 
     decomposition: Decomposition | None = None
+    symmetries: Symmetries | None = None
     images: OperationImages | None = None
     points: Points | None = None
     generators: Generators | None = None
