@@ -160,3 +160,8 @@ class BadOption(MmodeError):
     cannot be created, say)."""
 
     exit_code = EXIT_BAD_INPUT
+
+
+class MissingDependency(BadOption):
+    """A package a feature needs (matplotlib for the pictures) is not installed: the
+    message says what to install; it is not a bug to report."""

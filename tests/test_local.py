@@ -50,12 +50,9 @@ def test_exchanged_points_get_the_same_results_and_neither_stalls(spec):
     assert tuple(first[SWAP[k]] for k in range(6)) == second  # exchanged by the swap
     assert _facts(real[first]) == _facts(real[second])
     # The route taken: the first formulation (simple generators) finished at both;
-    # no other formulation had to join the race.
-    for point in real.values():
-        for im in point["intersection_multiplicities"]:
-            assert "local steps from the input equations" in im["method"]
-            assert "Mora's algorithm" in im["method"]  # not Lazard's, the fourth
-            assert "raced against" not in im["method"]  # no other had to join
+    # no other formulation had to join the race (their runs carry their names).
+    points = [step for step in report["timings"]["runs"] if re.search(r"-point\d", step)]
+    assert points and not any(re.search(r"-point[\d+]+-\w+$", step) for step in points)
 
 
 FORMULATIONS = local.formulations
@@ -171,8 +168,9 @@ def test_the_stall_of_issue_11_is_overtaken(monkeypatch):
     by_point = {tuple(p["numeric"]): p["intersection_multiplicities"][0]
                 for p in report["singular_points"]}
     assert {im["value"] for im in by_point.values()} == {4}
-    second = by_point[("1", "0", "0", "1", "1", "1")]["method"]
-    assert "in all variables" not in second and "it finished first" in second
+    # the next formulation's run answered (its name says which; the report's method is
+    # the mathematics, the same whichever formulation finished)
+    assert any(re.search(r"-point[\d+]+-\w+$", step) for step in report["timings"]["runs"])
 
 
 STALL = ('option(noredefine); option(noloadLib); option(redSB); option(redTail);\n'
@@ -197,8 +195,6 @@ def test_a_stalled_formulation_is_overtaken_by_the_next(monkeypatch):
     assert report.status == "ok" and not report.not_computed
     ims = [im for p in report.singular_points for im in p.intersection_multiplicities]
     assert [im.value for im in ims] == [4, 4]
-    assert all("local steps from the input equations" not in im.method and
-               "it finished first" in im.method for im in ims)
     assert all(step.endswith(("-groebner", "-basis", "-lazard"))
                for step in report.timings["runs"] if re.search(r"-point\d", step))
 

@@ -119,14 +119,11 @@ def test_the_points_step_failing_says_none_found_before_the_step_that_failed():
 # The dyad in a slot (4 formulations: it substitutes c2 = -c1 + x, s2 = -s1 + y): its
 # recording's local steps were won by the first formulation; here the first three fail
 # at once and Lazard's method answers with the recorded output (the formulations print
-# the same keys: only their standard-basis algorithm differs), so the route note must
-# name Lazard's method and the three raced before it.
+# the same keys: only their standard-basis algorithm differs).
 DYAD = GOLDEN / "contact-order-3-dyad-in-a-slot"
-DYAD_ROUTE = ("local steps from the input equations and few generators of each mode, in "
-              "c1, s1, x, y after substituting c2 = -c1 + x, s2 = -s1 + y")
 
 
-def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
+def test_the_report_is_the_same_when_lazards_method_wins_the_race(monkeypatch):
     import re
     import threading
 
@@ -163,40 +160,18 @@ def test_the_route_note_names_lazards_method_when_it_won_the_race(monkeypatch):
                                runner=Runner(lazard_wins, replay.first), cores=2)
     report = analysis.analyze(load_spec(DYAD / "spec.yaml"), options)
     assert report.status == "ok" and not report.not_computed
-    note = (f"; {DYAD_ROUTE}; local standard bases by Lazard's method (homogenised) "
-            "(raced against 3 formulations before it in the list, it finished first)")
-    methods = [im.method for p in report.singular_points
-               for im in p.intersection_multiplicities]
-    assert methods and all(m.endswith(note) for m in methods)
-    # everything else is the recorded analysis, whose methods end with the first
-    # formulation's note (no race)
+    # Lazard's runs answered at every point (their names say so) ...
+    points = [step for step in to_json(report)["timings"]["runs"]
+              if local_step.match(step)]
+    assert points and all(step.endswith("-lazard") for step in points)
+    # ... and the report is the recorded one: which equivalent formulation finished
+    # first is scheduling, not mathematics, and the report does not depend on it
     recorded = json.loads((folder / "report.json").read_text())
-    first = f"; {DYAD_ROUTE}; local standard bases by Mora's algorithm"
     got = normalised(to_json(report))
-    for p in recorded["singular_points"]:
-        for im in p["intersection_multiplicities"]:
-            assert im["method"].endswith(first)
-            im["method"] = im["method"][:-len(first)] + note
     got["timings"] = recorded["timings"] = None
     assert got == recorded
 
 
-@pytest.mark.parametrize("place, before, ending", [
-    # the first formulation, no other joined: nothing added
-    (0, 0, ""),
-    # the race in the listed order (no earlier winners): those listed before it ran
-    (1, 1, " (raced against 1 formulation before it in the list, it finished first)"),
-    (3, 3, " (raced against 3 formulations before it in the list, it finished first)"),
-    # the race led by the formulation that won most points before (race_order)
-    (3, 0, " (tried first, as it finished first at the points before)"),
-    (0, 1, " (raced against 1 formulation tried before it, it finished first)"),
-    (1, 2, " (raced against 2 formulations tried before it, it finished first)"),
-])
-def test_the_route_note_says_where_the_winner_stood_in_the_race(place, before, ending):
-    from mmode.stages.intersections import route_note
-    form = {"route": "R", "place": place, "tried_before": before}
-    assert route_note(form) == "; local steps from R" + ending
-    assert route_note(None) == route_note({}) == ""
 
 
 def _replayed_with(case, change):

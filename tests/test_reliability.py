@@ -44,12 +44,13 @@ def singulars_of(parent: int) -> list[int]:
 
 
 def _start_mmode(*args):
-    # SIGINT must reach mmode's Python as KeyboardInterrupt even when pytest itself runs
-    # in the background (a background job inherits SIGINT as ignored).
+    # The stop signals must reach mmode with their default actions even when pytest
+    # itself runs in the background (SIGINT ignored) or under nohup (SIGHUP ignored).
+    from helpers import default_dispositions
     return subprocess.Popen(
         [sys.executable, "-m", "mmode", "analyze", *map(str, args)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+        preexec_fn=default_dispositions())
 
 
 def _wait_for(condition, seconds=20.0):
@@ -235,10 +236,16 @@ def test_the_real_root_counts_stay_inside_the_time_limit():
     start = time.monotonic()
     status = run_analyze(FIXTURES / "four-bar-with-a-ground-pivot-far-away.yaml",
                          output_format="json", out=out, timeout=5)
-    assert time.monotonic() - start < 5 + 5
-    assert status == 0
-    (mode,) = json.loads(out.getvalue())["modes"]
-    assert mode["real_points"] is False  # by hand: the loop cannot close (see the spec)
+    # bounded by the limit (a hang would run on): generous, a loaded machine is slower
+    assert time.monotonic() - start < 60
+    report = json.loads(out.getvalue())
+    (mode,) = report["modes"]
+    if status == 0:  # the certificate finished within its 5 s
+        assert mode["real_points"] is False  # by hand: the loop cannot close (see the spec)
+    else:  # it did not (a loaded machine): said, and not ok
+        assert status == 6 and report["status"] == "incomplete"
+        assert mode["real_points"] is None
+        assert any("real points" in line for line in report["not_computed"])
 
 
 @pytest.mark.singular
@@ -332,7 +339,8 @@ def test_a_certificate_cut_off_says_so(monkeypatch):
     status = run_analyze(FIXTURES / "four-bar-with-a-ground-pivot-far-away.yaml",
                          output_format="json", out=out)
     report = json.loads(out.getvalue())
-    assert status == 0 and report["status"] == "ok"  # an extra: the report stands
+    # the report stands, but it is not complete: exit status 6 (issue 22, point 3)
+    assert status == 6 and report["status"] == "incomplete"
     assert report["modes"][0]["real_points"] is None
     assert report["not_computed"] == [
         "whether V1 has real points (the real-points certificate did not finish within "

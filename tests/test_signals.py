@@ -246,7 +246,7 @@ SIGNAL_TESTS = [
 # only, so under nohup the SIGHUP case waits 30 s for an mmode that rightly ignores it
 # (issue 22, point 5); the fix is helpers.start_mmode / helpers.default_dispositions.
 KNOWN_FAILURES = {
-    "nohup": {"test_a_stopped_mmode_leaves_no_singular[1-129]"},
+    "nohup": set(),
     "setsid": set(),
 }
 LAUNCHERS = {"nohup": ["nohup"], "setsid": ["setsid", "--wait"]}

@@ -146,9 +146,20 @@ def _read_at_most(fd: int, size: int) -> bytes:
     return b"".join(chunks)
 
 
+def complete(report: dict | None) -> bool:
+    """Whether a report holds everything an unbounded run would (only those are
+    cached): status ok, nothing under not_computed, no failed extra, no modular
+    value left unconfirmed by its bounded exact run."""
+    if not report or report.get("status") != "ok" or report.get("message") \
+            or report.get("not_computed"):
+        return False
+    return not any(i.get("modular_primes") and i.get("confirmed") is None
+                   for p in report.get("singular_points", [])
+                   for i in p.get("intersection_multiplicities") or [])
+
+
 def parse_report(body: bytes) -> dict:
     """A complete report of this schema from an entry's JSON, else EntryIgnored."""
-    from mmode.batch.run import complete
     from mmode.errors import BadOption
     from mmode.report.document import from_json
     if json_depth(body) > MAX_DEPTH:

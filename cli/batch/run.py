@@ -27,7 +27,8 @@ from mmode.singular import children as processes
 from mmode.errors import (BadOption, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_MISMATCH, EXIT_OK,
                      EXIT_SINGULAR, SpecError)
 from mmode.batch.expectations import Mismatch, compare
-from mmode.batch.cache import CacheUnusable, EntryIgnored, entry_text, read_entry, user_secret
+from mmode.batch.cache import (CacheUnusable, EntryIgnored, complete, entry_text, read_entry,
+                               user_secret)
 
 CACHE_SCHEMA = 3  # 3: entries authenticated (mmode.batch.cache)
 # Read once, while the module loads (one thread): os.umask can only be read by setting it.
@@ -175,18 +176,6 @@ def singular_identity(singular_path: str | None) -> str:
         for block in iter(lambda: f.read(1 << 20), b""):
             digest.update(block)
     return f"{singular.path}:{digest.hexdigest()}"
-
-
-def complete(report: dict | None) -> bool:
-    """Whether a report holds everything an unbounded run would (only those are
-    cached): status ok, nothing under not_computed, no failed extra, no modular
-    value left unconfirmed by its bounded exact run."""
-    if not report or report.get("status") != "ok" or report.get("message") \
-            or report.get("not_computed"):
-        return False
-    return not any(i.get("modular_primes") and i.get("confirmed") is None
-                   for p in report.get("singular_points", [])
-                   for i in p.get("intersection_multiplicities") or [])
 
 
 # The part of a file's name its temporary twin keeps: with mkstemp's 8 characters and

@@ -170,7 +170,8 @@ def at_the_boundary(work) -> int:
 def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=300.0,
                 singular_path=None, decomposition="auto", out=None,
                 multiplicity="auto", progress=False, max_time=None, memory_limit=None,
-                wide=False, plots_dir=None, samples=False, plot_axes=None) -> int:
+                wide=False, plots_dir=None, samples=False, plot_axes=None,
+                cores=None) -> int:
     """What `mmode analyze` does; returns the exit status."""
     out = out or sys.stdout
     started = time.monotonic()
@@ -179,14 +180,15 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
         timeout=timeout, singular_path=singular_path, decomposition=decomposition,
         multiplicity=multiplicity, progress=progress, max_time=max_time,
         memory_limit=memory_limit, wide=wide, plots_dir=plots_dir, samples=samples,
-        plot_axes=plot_axes)))
+        plot_axes=plot_axes, cores=cores)))
 
 
 def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singular_path,
              decomposition, multiplicity, progress, max_time, memory_limit, wide, plots_dir,
-             samples, plot_axes) -> int:
+             samples, plot_axes, cores) -> int:
     from mmode.singular import WarmStarts, cpu_count, find_singular
-    limit = parse_memory_limit(memory_limit, cpu_count())
+    cores = cpu_count(cores)  # resolved once, here: the stages read Options.cores
+    limit = parse_memory_limit(memory_limit, cores)
     warm = None
     try:
         try:
@@ -199,7 +201,7 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
             if max_time is not None:
                 singular.deadline = started + max_time
             # Singular starts loading its libraries now, while the rest of mmode is imported.
-            warm = singular.warm = WarmStarts(singular, cpu_count())
+            warm = singular.warm = WarmStarts(singular, cores)
             warm.fill_in_background()
 
         from mmode.pipeline.analysis import Options, analyze as run
@@ -224,7 +226,8 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
         options = Options(singular=singular, algorithm=decomposition,
                           timeout=timeout, keep_dir=keep_dir, multiplicity=multiplicity,
                           progress=say if progress else None,
-                          pictures=samples or output_format == "html" or plots_dir is not None)
+                          pictures=samples or output_format == "html" or plots_dir is not None,
+                          cores=cores)
         report = run(mechanism, options)
         if plot_axes:
             report.mechanism = choose_plot_axes(to_json(report), plot_axes)["mechanism"]

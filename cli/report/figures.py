@@ -32,14 +32,11 @@ MATPLOTLIB_MISSING = ("the pictures need matplotlib, which is not installed here
                       "pip install matplotlib (a dependency of mmode since 0.1)")
 
 
-class MissingDependency(BadOption):
-    """A package the pictures need is not installed: what to install, not a bug."""
-
-
 def _matplotlib():
     try:
         import matplotlib
     except ImportError:
+        from mmode.errors import MissingDependency
         raise MissingDependency(MATPLOTLIB_MISSING) from None
     # Names from a spec are text, never TeX: "$\sqrt{$" in a name crashed the figures.
     matplotlib.rcParams["text.parse_math"] = False

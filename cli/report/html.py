@@ -88,7 +88,7 @@ def draw_figures(data: dict) -> dict:
     except ImportError as e:
         return {"modes": None, "graph": None, "linkages": [],
                 "note": f"no figures: {_why_no_figures(e)}"}
-    from mmode.report.figures import MissingDependency
+    from mmode.errors import MissingDependency
     try:
         return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
                 "linkages": list(linkage_figures(data)), "note": None}

@@ -19,7 +19,7 @@ from mmode.errors import ResourceLimit, SingularFailed
 from mmode.stages.records import Confirmations, Decomposition, LocalResults, Orbit, PointLocal, Points, frozen_map
 from mmode.stages import local as local_stage  # its formulations and script, as the local stage ran them
 from mmode.stages.formulations import race
-from mmode.stages.intersections import read_pair, route_note
+from mmode.stages.intersections import read_pair
 from mmode.stages.local import point_context, point_values
 
 CONFIRM_SECONDS = 60.0  # the bound of the exact confirmation of a modular value
@@ -105,9 +105,7 @@ def _confirm(ctx: Context, dec: Decomposition, orbit: Orbit, facts: PointLocal, 
                 for im in todo}
     found = []
     for im in todo:
-        value = pair(v, im)
-        value.method += route_note(form)
-        found.append(value)
+        found.append(pair(v, im))
     out = {tuple(im.modes): im for im in found}
     bound = min(ctx.options.timeout, CONFIRM_SECONDS)
     try:
@@ -137,7 +135,6 @@ def _confirm(ctx: Context, dec: Decomposition, orbit: Orbit, facts: PointLocal, 
             im.method = (exact.method + f" (exact) gives {exact.value}, against {im.value} "
                          f"modulo {primes}: the exact value is reported")
             im.value, im.confirmed = exact.value, False
-        im.method += route_note(form)
         # The exact basis gives the polynomial too: report that one, not the modular one.
         im.hilbert_samuel_polynomial = exact.hilbert_samuel_polynomial
         im.hilbert_samuel_note = exact.hilbert_samuel_note

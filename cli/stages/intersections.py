@@ -10,25 +10,6 @@ from mmode.algebra.polynomials import Poly, format_poly
 from mmode.model.report import IntersectionMultiplicity
 
 
-def route_note(form: dict | None) -> str:
-    """Which formulation of the local steps gave the result (see formulations())."""
-    if not form:
-        return ""
-    place = form["place"]
-    before = form.get("tried_before", place)  # in the race's order (race_order)
-    plural = "s" if before > 1 else ""
-    if before and before == place:
-        late = (f" (raced against {before} formulation{plural} before it in the list, it "
-                "finished first)")
-    elif before:
-        late = f" (raced against {before} formulation{plural} tried before it, it finished first)"
-    elif place:
-        late = " (tried first, as it finished first at the points before)"
-    else:
-        late = ""
-    return f"; local steps from {form['route']}{late}"
-
-
 def read_pair(v, key: str, i: int, j: int, mode_dims: dict, nvars: int,
               codim: int = 0) -> IntersectionMultiplicity:
     """The pair (i, j)'s results as local.sing.j2 printed them (``v`` a typed reader);

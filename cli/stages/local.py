@@ -26,7 +26,7 @@ from mmode.errors import MmodeError, ResourceLimit, SingularFailed, SingularTime
 from mmode.stages.records import (Decomposition, Generators, LocalResults, OperationImages, Orbit,
                     PointLocal, Points, frozen_map)
 from mmode.stages.formulations import formulations
-from mmode.stages.intersections import read_pair, route_note
+from mmode.stages.intersections import read_pair
 from mmode.stages.points import poly_in_a
 from mmode.algebra.polynomials import to_singular
 from mmode.model.report import Component, TangentCone
@@ -358,8 +358,8 @@ def read_local(ctx: Context, dec: Decomposition, orbit: Orbit, v, pairs,
         result = read_pair(v, key, i, j, dims, len(ctx.names), len(orbit.section))
         if result.method == "deferred":
             deferred.append((i, j))
-        elif result.intersection_length >= 0:
-            result.method += route_note(form)
+        # Which of the equivalent formulations finished first is scheduling, not
+        # mathematics: it is in the run's name (timings) and the kept scripts, not here.
         results.append(result)
     return PointLocal(modes=through, multiplicity=v.int("point.multiplicity"),
                       mode_multiplicities=frozen_map({str(m): e for m, e in mults.items()}),
