@@ -76,21 +76,25 @@ class OrbitsContext(_Every):
     signs: list
 
 
-class SymmetriesContext(_Every):
-    equations: list[str]
-    candidates: list
-
-
 class MobilityContext(_Every):
     equations: list[str]
     radical: list[str]
     points: list
 
 
+class SymmetriesContext(_Every):
+    equations: list[str]
+    candidates: list
+
+
 class SampleContext(_Every):
     modes: list
     sections: list
     candidates: list[str]
+
+
+class DesignContext(_Every):
+    equations: list[str]  # in names; the last name is the design parameter
 
 
 CONTEXTS: dict[str, type] = {
@@ -100,8 +104,9 @@ CONTEXTS: dict[str, type] = {
     "local.sing.j2": LocalContext,
     "orbits.sing.j2": OrbitsContext,
     "sample.sing.j2": SampleContext,
-    "symmetries.sing.j2": SymmetriesContext,
+    "design.sing.j2": DesignContext,
     "mobility.sing.j2": MobilityContext,
+    "symmetries.sing.j2": SymmetriesContext,
 }
 
 
