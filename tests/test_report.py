@@ -594,3 +594,17 @@ def test_a_unit_constraint_of_the_spec_is_said_to_be_one():
     assert rotations_line(report) == (
         "Rotations (q and -q are the same pose): (q0, q1, q2, q3), unit constraint "
         "q0^2 + q1^2 + q2^2 + q3^2 - 1 (an equation of the spec)")
+
+
+def test_formulas_in_markdown_are_code_never_emphasis():
+    # a*b*c outside code is emphasis to Markdown (x*y*z renders as x<em>y</em>z)
+    from markdown_it import MarkdownIt
+    from mmode.report.markdown import MarkdownFormatter
+    seen_code = 0
+    for path in sorted(GOLDEN_REPORTS.glob("*/recorded/report.json")):
+        report = from_json(json.loads(path.read_text()), path.parent.parent.name)
+        tokens = MarkdownIt("commonmark").enable("table").parse(MarkdownFormatter().format(report))
+        inline = [t for tok in tokens if tok.children for t in tok.children]
+        assert not [t for t in inline if t.type in ("em_open", "strong_open")], path
+        seen_code += sum(t.type == "code_inline" and "H(n) =" in t.content for t in inline)
+    assert seen_code > 0  # the Hilbert-Samuel polynomials among them

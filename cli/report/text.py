@@ -136,7 +136,8 @@ class _TextFormatter(Formatter):
             for m in report.modes:
                 rows.append([f"V{m.id}", str(m.dimension),
                              "?" if m.smooth is None else ("yes" if m.smooth else "no"),
-                             self._real(m, report.status), ", ".join(m.generators)])
+                             self._real(m, report.status),
+                             self.code.format(", ".join(m.generators))])
             out += self.table(["mode", "DOF", "smooth", "real", "generators"], rows)
             shown = {self._real(m, report.status) for m in report.modes}
             for word, meaning in REAL_NOTES.items():
@@ -177,7 +178,7 @@ class _TextFormatter(Formatter):
             with_a = any(p.field.degree > 2 for p in points)
             poses = same_pose(report) if rotation_groups(report) else None
             for p in points:
-                row = [p.id, "(" + ", ".join(p.coordinates) + ")"]
+                row = [p.id, self.code.format("(" + ", ".join(p.coordinates) + ")")]
                 if with_a:
                     row.append(f"{p.field.generator} = {p.field.root_numeric}"
                                if p.field.degree > 2 else "")
@@ -218,9 +219,12 @@ class _TextFormatter(Formatter):
                     out.append(f"Multiplicity of V{of}: {p.multiplicity} (Hilbert-Samuel, counts the "
                                f"top-dimensional modes through the point); {mults}")
                 if p.field.degree > 1:
-                    roots = ", ".join(f"{q.field.generator} = {q.field.root if q.field.degree == 2 else q.field.root_numeric}"
-                                      f" at {q.id}" for q in points if q.orbit == p.orbit)
-                    out.append(f"Field: Q({p.field.generator}), {p.field.minpoly} = 0 ({roots}); the results "
+                    roots = ", ".join(self.code.format(
+                        f"{q.field.generator} = "
+                        f"{q.field.root if q.field.degree == 2 else q.field.root_numeric}")
+                        + f" at {q.id}" for q in points if q.orbit == p.orbit)
+                    out.append(f"Field: Q({p.field.generator}), "
+                               f"{self.code.format(p.field.minpoly + ' = 0')} ({roots}); the results "
                                "hold at each conjugate point")
                 if p.carried_from:
                     out.append(carried_words(p.carried_from))
@@ -257,8 +261,8 @@ class _TextFormatter(Formatter):
                                f"{_verdict(im)}")
                     out.append(f"  method: {im.method}")
                     if im.hilbert_samuel_polynomial:
-                        out.append(f"  Hilbert-Samuel polynomial: H(n) = "
-                                   f"{im.hilbert_samuel_polynomial}")
+                        out.append("  Hilbert-Samuel polynomial: " + self.code.format(
+                            f"H(n) = {im.hilbert_samuel_polynomial}"))
         return "\n".join(out + self.footer(report)) + "\n"
 
     @staticmethod
