@@ -58,12 +58,23 @@ def build_report(ctx: Context, outs: Outputs, status: str = "ok",
         singular={"path": ctx.options.singular.path, "version": ctx.log.singular_version},
         timings={"runs": ctx.log.timings,
                  "stages": {k: round(v, 3) for k, v in ctx.log.stage_seconds.items()}},
-        methods={"decomposition": (dec.algorithm if dec else "") or ctx.options.algorithm,
+        methods={"decomposition": decomposition_method(ctx.options.algorithm),
                  "singular_locus": _singular_locus_method(dec),
                  "points": "primitive element and shape lemma over Q"},
         message=message or (real.message if real else None), not_computed=not_computed,
         angles=[list(pair) for pair in m.angles],
         symmetries=group.symmetries_report(m, outs.symmetries))
+
+
+RACED = ("minimal associated primes: minAssChar raced against minAssGTZ (or minAssSplit, "
+         "a split on variables that enter linearly, where there are such); the primes are "
+         "the same whichever answers first (the run's name in timings says which did)")
+
+
+def decomposition_method(requested: str) -> str:
+    """What the report says of the decomposition: what was asked, never which racer won
+    (that is scheduling: it is in the run's name)."""
+    return RACED if requested == "auto" else f"minimal associated primes: {requested}"
 
 
 def _ideal(ctx: Context, dec: Decomposition | None) -> dict:
