@@ -16,7 +16,6 @@ import io
 import os
 import signal
 import tempfile
-import time
 
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings, strategies as st
@@ -47,13 +46,27 @@ class OverTime(BaseException):
     """Raised by the alarm: not an Exception, so mmode's own handlers let it through."""
 
 
+# The bounds are CPU seconds (this process and the Singulars it reaped): a loaded
+# machine stretches the wall clock, not the work. The wall-clock alarm only catches a
+# call that waits for ever, at WALL_FACTOR times its bound.
+WALL_FACTOR = 4
+
+
+def cpu_seconds() -> float:
+    """CPU time of this process and of its children waited for, user and system."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
 @contextlib.contextmanager
 def time_bound(seconds):
+    wall = seconds * WALL_FACTOR
+
     def alarm(signum, frame):
-        raise OverTime(f"still running after {seconds:g} s")
+        raise OverTime(f"still running after {wall:g} s of wall clock")
 
     previous = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    signal.setitimer(signal.ITIMER_REAL, wall)
     try:
         yield
     finally:
@@ -70,6 +83,7 @@ def check_read(path, data):
     """load_spec either returns, on a spec with no YAML tag, or raises SpecError whose
     every problem is one line with the file's name and a position (or is about the
     whole file); the exit status it stands for."""
+    start, stderr = cpu_seconds(), None
     try:
         with time_bound(READ_BOUND):
             load_spec(path)
@@ -77,7 +91,9 @@ def check_read(path, data):
         stderr = "".join(f"mmode: {p}\n" for p in e.problems)
     except OverTime as e:
         pytest.fail(f"reading the spec: {e}\nspec: {shown(data)}")
-    else:
+    spent = cpu_seconds() - start
+    assert spent < READ_BOUND, f"reading took {spent:.1f} CPU seconds\nspec: {shown(data)}"
+    if stderr is None:  # read without a problem
         assert not fuzzgen.has_yaml_tag(data), f"a YAML tag was accepted\nspec: {shown(data)}"
         return 0
     problems = fuzzgen.check(2, "", stderr, 0.0, timeout=TIMEOUT, spec_name=str(path))
@@ -112,7 +128,7 @@ def analyze(path, data, tmp_path, output_format="json", bound=CALL_BOUND):
     saved, tempfile.tempdir = tempfile.tempdir, folder
     err, out = io.StringIO(), io.StringIO()
     keywords = {"max_time": MAX_TIME} if HAS_MAX_TIME else {}
-    start = time.monotonic()
+    start = cpu_seconds()
     try:
         with contextlib.redirect_stderr(err), time_bound(bound):
             status = run_analyze(path, output_format=output_format, out=out,
@@ -122,8 +138,8 @@ def analyze(path, data, tmp_path, output_format="json", bound=CALL_BOUND):
         overtime = str(e)
     finally:
         tempfile.tempdir = saved
-        seconds = time.monotonic() - start
         left = fuzzgen.reap_singulars(folder)
+        seconds = cpu_seconds() - start
     stderr = err.getvalue()
     context = f"\nstderr: {stderr[:2000]}\nspec: {shown(data)}"
     assert status is not None, f"run_analyze {overtime}{context}"
