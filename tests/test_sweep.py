@@ -33,7 +33,12 @@ def test_lists_and_ranges_make_a_grid(tmp_path):
 
 @pytest.mark.parametrize("parameters, message", [
     ("  l: {from: 1, to: 2, step: 0}", "4:6: parameters.l: a range needs step > 0 and from <= to"),
-    ("  l: {from: 1, to: 2}", "4:6: parameters.l: a range has exactly the keys from, to and step"),
+    ("  l: {from: 1, to: 2}", "4:6: parameters.l: {from, to} without a step is a design "
+                              "range, not a grid: run 'mmode design' on this spec"),
+    ("  l: {from: 1, step: 1}", "4:6: parameters.l: a range has exactly the keys from, to and "
+                                "step"),
+    ("  l: {from: 1, to: 2, by: 1}", "4:6: parameters.l: a range has exactly the keys from, to "
+                                     "and step"),
     ("  l: [1, x]", "4:10: parameters.l[1]: 'x' is not an exact rational (write 1/2, -3, 5/4 "
                     "or 0.25)"),
     ("  l: 2", "1:1: parameters: nothing to sweep (give a parameter a list, [1/2, 1], or a "
@@ -46,6 +51,19 @@ def test_a_bad_sweep_is_one_clear_line(tmp_path, parameters, message):
     with pytest.raises(SpecError) as e:
         load_sweep(spec)
     assert e.value.problems == [f"{spec}:{message}"]
+
+
+def test_a_design_range_given_to_sweep_is_one_line_and_exit_2(tmp_path, capsys):
+    """The open interval {from, to} of mmode design (issue 25) names the command to run."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text("name: t\nvariables: [x]\nparameters:\n  l: {from: 0, to: 10}\n"
+                    "equations: [l*x]\n")
+    assert run_sweep_command(spec, no_cache=True, quiet=True) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.strip().splitlines() == [
+        f"mmode: {spec}:4:6: parameters.l: {{from, to}} without a step is a design range, "
+        "not a grid: run 'mmode design' on this spec"]
 
 
 @pytest.mark.singular

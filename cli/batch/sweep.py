@@ -114,6 +114,9 @@ def _range(node, filename: str, key: str) -> tuple[Fraction, ...]:
     fields = {k.value: v for k, v in node.value}
     unknown = set(fields) - {"from", "to", "step"}
     missing = {"from", "to", "step"} - set(fields)
+    if not unknown and missing == {"step"}:  # issue 25: the open interval of mmode design
+        raise SpecError([f"{place(filename, node)}: {key}: {{from, to}} without a step is "
+                         "a design range, not a grid: run 'mmode design' on this spec"])
     if unknown or missing:
         raise SpecError([f"{place(filename, node)}: {key}: a range has exactly the keys from, "
                          "to and step"])

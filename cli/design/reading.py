@@ -75,7 +75,8 @@ def _range(node, filename: str, key: str) -> tuple[Fraction, Fraction]:
 
 def load_design(path) -> DesignSpec:
     """The design spec at ``path``, checked; SpecError (exit 2) for bad input."""
-    from mmode.spec.reader import _parse_tree, compose_spec, place, plain_data, read_spec_text
+    from mmode.spec.reader import (compose_spec, parse_spec_tree, place, plain_data,
+                                   read_spec_text)
     path = Path(path)
     filename = str(path)
     root = compose_spec(read_spec_text(path), filename)
@@ -109,7 +110,7 @@ def load_design(path) -> DesignSpec:
     params.value[index] = (knode, yaml.ScalarNode("tag:yaml.org,2002:str",
                                                   fraction_text(inside), vnode.start_mark,
                                                   vnode.end_mark))
-    mechanism = _parse_tree(root, filename)  # every check of a spec, marks kept
+    mechanism = parse_spec_tree(root, filename)  # every check of a spec, marks kept
     equations = _parametric(root, filename, mechanism, name, knode)
     return DesignSpec(path, document, name, low, high, mechanism, inside, equations)
 

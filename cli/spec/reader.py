@@ -122,7 +122,7 @@ def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
         raise SpecError([f"{filename}: the spec is larger than {MAX_SPEC_BYTES} bytes"])
     root, tag_problems = compose(text, filename)
     try:
-        mechanism = _parse_tree(root, filename)
+        mechanism = parse_spec_tree(root, filename)
     except SpecError as e:
         raise SpecError(e.problems + tag_problems) from None
     if tag_problems:
@@ -130,7 +130,10 @@ def parse_spec_text(text: str, filename: str = "<spec>") -> Mechanism:
     return mechanism
 
 
-def _parse_tree(root, filename: str) -> Mechanism:
+def parse_spec_tree(root, filename: str) -> Mechanism:
+    """Validate and parse a composed YAML tree (``compose``'s root; its marks give the
+    problems' file:line:col); raise SpecError listing every problem.  For a reader of
+    its own spec dialect (mmode design's ranges) that checks a spec as every spec is."""
     if root is None:
         raise SpecError([f"{filename}: the spec is empty"])
     v = Validator(filename)
