@@ -39,7 +39,7 @@ from mmode.stages.decompose import decompose
 from mmode.errors import SingularTimeout
 from mmode.stages.points import find_points, poly_in_a
 from mmode.algebra.polynomials import to_singular
-from mmode.singular import find_singular, run_singular
+from mmode.singular import LIVE, find_singular
 from mmode.spec.reader import load_spec
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -135,7 +135,7 @@ def time_literal(spec, bound):
             d = dec.modes[i - 1].dimension + dec.modes[j - 1].dimension
             script = _literal_hs_script(ctx, dec, orbit, i, j, d + 2)
             try:
-                r = run_singular(ctx.options.singular, script, step="literal", timeout=bound)
+                r = LIVE.run(ctx.options.singular, script, step="literal", timeout=bound)
                 total += sum(int(v) for k, v in r.values.items() if k.startswith("time.")) / 1000
             except SingularTimeout:
                 out["unfinished"].append(

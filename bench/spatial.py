@@ -33,7 +33,7 @@ from pathlib import Path
 
 from mmode.errors import SingularTimeout, SpecError
 from mmode.algebra.polynomials import to_singular
-from mmode.singular import PRELUDE, find_singular, run_singular
+from mmode.singular import LIVE, PRELUDE, find_singular
 from mmode.spec.reader import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -104,7 +104,7 @@ def time_literal(spec: Path, runs: int, bound: float) -> dict:
     totals, unfinished, primes = [], set(), None
     for _ in range(runs):
         try:
-            values = run_singular(singular, script, step="literal", timeout=bound).values
+            values = LIVE.run(singular, script, step="literal", timeout=bound).values
         except SingularTimeout as e:
             values = e.values or {}
         done = [s for s in LITERAL_STAGES if s in values]

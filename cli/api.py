@@ -105,7 +105,7 @@ def analyze(spec, *, timeout: float = 300.0, max_time: float | None = None,
     raises :class:`mmode.errors.SingularNotFound`; a failed or limited run is not an
     exception: the report says what finished (``status``)."""
     from mmode.pipeline.analysis import Options, analyze as run_stages
-    from mmode.singular import WarmStarts, cpu_count, find_singular
+    from mmode.singular import Launch, Runner, WarmStarts, cpu_count, find_singular
     from mmode.singular import children
 
     started = time.monotonic()
@@ -114,18 +114,17 @@ def analyze(spec, *, timeout: float = 300.0, max_time: float | None = None,
         _check_limit("max_time", max_time)
     mechanism = load(spec)
     binary = find_singular(singular)
-    binary.memory_limit = memory_limit
-    if max_time is not None:
-        binary.deadline = started + max_time
     cores = cpu_count(cores)
     keep_dir = Path(keep_scripts) if keep_scripts is not None else None
     if keep_dir is not None:
         keep_dir.mkdir(parents=True, exist_ok=True)
-    warm = binary.warm = WarmStarts(binary, cores)
+    warm = WarmStarts(binary, cores, memory_limit=memory_limit)
     try:
+        runner = Runner.live(Launch(memory_limit=memory_limit, warm=warm,
+                                    deadline=None if max_time is None else started + max_time))
         options = Options(singular=binary, algorithm=decomposition, timeout=timeout,
                           keep_dir=keep_dir, multiplicity=multiplicity, pictures=pictures,
-                          cores=cores)
+                          cores=cores, runner=runner)
         return Analysis(run_stages(mechanism, options))
     finally:
         warm.close()

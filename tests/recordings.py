@@ -59,7 +59,7 @@ def _sticky_runner(previous: set[str]):
     what the change did, not which runner happened to be faster this time.  Steps the
     previous recording did not have run as usual."""
     from mmode.errors import SingularFailed
-    from mmode.singular import Runner, run_first, run_singular
+    from mmode.singular import LIVE, Runner
     numbers = {w.split("-", 1)[0] for w in previous}
 
     def recorded_loser(step: str) -> bool:
@@ -68,11 +68,11 @@ def _sticky_runner(previous: set[str]):
     def run(singular, script, *, step, **kw):
         if recorded_loser(step):
             raise SingularFailed(step, "not the runner the previous recording used")
-        return run_singular(singular, script, step=step, **kw)
+        return LIVE.run(singular, script, step=step, **kw)
 
     def first(singular, scripts, **kw):
         kept = {k: v for k, v in scripts.items() if not recorded_loser(k)} or scripts
-        return run_first(singular, kept, **kw)
+        return LIVE.first(singular, kept, **kw)
 
     return Runner(run=run, first=first)
 

@@ -59,7 +59,8 @@ def _cycles(graph) -> list[list[str]]:
 
 def test_no_import_cycle_between_modules():
     grimp = pytest.importorskip("grimp")  # import-linter's graph builder
-    graph = grimp.build_graph("mmode", exclude_type_checking_imports=True)
+    # imports under TYPE_CHECKING count too: a cycle only type checkers see is still one
+    graph = grimp.build_graph("mmode", exclude_type_checking_imports=False)
     assert _cycles(graph) == []
 
 

@@ -11,8 +11,8 @@ import pytest
 
 from mmode.cli import run_analyze
 from mmode.errors import EXIT_SINGULAR, EXIT_TIMEOUT, SingularFailed, SingularNotFound, SingularTimeout
-from mmode.singular import (PRELUDE, Singular, WarmStarts, find_singular, run_first,
-                            run_singular, version_text)
+from mmode.singular import (LIVE, PRELUDE, Launch, Runner, Singular, WarmStarts, find_singular,
+                            version_text)
 from conftest import ROOT
 
 SPEC = ROOT / "tests" / "golden" / "parabola-and-tangent-line" / "spec.yaml"
@@ -30,13 +30,13 @@ def fake(tmp_path):
 
 def test_crash_is_a_failure(fake):
     with pytest.raises(SingularFailed) as e:
-        run_singular(fake("kill -SEGV $$"), "quit;\n", step="s", timeout=10)
+        LIVE.run(fake("kill -SEGV $$"), "quit;\n", step="s", timeout=10)
     assert e.value.returncode == -11
 
 
 def test_garbage_without_markers_is_a_failure(fake):
     with pytest.raises(SingularFailed) as e:
-        run_singular(fake("echo 'hello'; echo '@@R x 1'"), "quit;\n", step="s", timeout=10)
+        LIVE.run(fake("echo 'hello'; echo '@@R x 1'"), "quit;\n", step="s", timeout=10)
     assert "end marker" in e.value.reason
 
 
@@ -45,7 +45,7 @@ def test_exit_status_zero_does_not_hide_errors(fake):
             "echo '   ? `z` is not defined' >&2;"
             "echo '   ? error occurred in or before s.sing line 4: `poly g = z;`' >&2; exit 0")
     with pytest.raises(SingularFailed) as e:
-        run_singular(fake(body), "quit;\n", step="s", timeout=10)
+        LIVE.run(fake(body), "quit;\n", step="s", timeout=10)
     assert e.value.reason == "`z` is not defined"
     assert e.value.script_line == "line 4: poly g = z;"
 
@@ -55,7 +55,7 @@ def test_timeout_kills_the_whole_process_group(fake, tmp_path):
     body = f"sleep 300 & echo $! > {marker}; sleep 300"
     start = time.monotonic()
     with pytest.raises(SingularTimeout):
-        run_singular(fake(body), "quit;\n", step="s", timeout=0.5)
+        LIVE.run(fake(body), "quit;\n", step="s", timeout=0.5)
     assert time.monotonic() - start < 10
     child = int(marker.read_text())
     time.sleep(0.2)
@@ -111,7 +111,7 @@ def test_real_singular_runs_in_restricted_mode(tmp_path):
     script = ('print("@@MMODE_BEGIN@@"); int r = system("sh", "touch pwned"); '
               'print("@@MMODE_OK@@"); quit;\n')
     with pytest.raises(SingularFailed) as e:
-        run_singular(find_singular(), script, step="s", timeout=30, keep_dir=tmp_path)
+        LIVE.run(find_singular(), script, step="s", timeout=30, keep_dir=tmp_path)
     assert "restricted mode" in e.value.reason
     assert not (tmp_path / "pwned").exists()
 
@@ -159,23 +159,24 @@ def test_a_warm_start_gives_what_a_cold_start_gives_and_names_the_kept_line(tmp_
                     'print("@@MMODE_OK@@");\nquit;\n')
     bad = PRELUDE + ('print("@@MMODE_BEGIN@@");\nring r = 0,(x,y),dp;\n'
                      'int k = 1;\nnotAProcedure(k);\nprint("@@MMODE_OK@@");\nquit;\n')
-    cold = run_singular(find_singular(), ok, step="cold", timeout=30).values
+    cold = LIVE.run(find_singular(), ok, step="cold", timeout=30).values
     singular = find_singular()
-    singular.warm = WarmStarts(singular, 2)
-    singular.warm.fill()
+    warm = WarmStarts(singular, 2)
+    warm.fill()
+    runner = Runner.live(Launch(warm=warm))
     try:
-        assert run_singular(singular, ok, step="warm", timeout=30).values == cold == {"primes": "2"}
+        assert runner.run(singular, ok, step="warm", timeout=30).values == cold == {"primes": "2"}
         with pytest.raises(SingularFailed) as e:
-            run_singular(singular, bad, step="bad", timeout=30, keep_dir=tmp_path)
+            runner.run(singular, bad, step="bad", timeout=30, keep_dir=tmp_path)
         assert e.value.script_line == "line 6: notAProcedure(k);"
         assert (tmp_path / "bad.sing").read_text().splitlines()[5] == "notAProcedure(k);"
         deadline = time.monotonic() + 10  # each taken process is replaced after its run
-        while len(singular.warm.idle) < 2 and time.monotonic() < deadline:
+        while len(warm.idle) < 2 and time.monotonic() < deadline:
             time.sleep(0.01)
-        idle = list(singular.warm.idle)
+        idle = list(warm.idle)
         assert len(idle) == 2
     finally:
-        singular.warm.close()
+        warm.close()
     assert all(p.poll() is not None for p in idle)
 
 
@@ -194,15 +195,16 @@ def test_a_script_longer_than_a_pipe_holds_runs_warm_in_the_race():
     script = PRELUDE + filler + ('print("@@MMODE_BEGIN@@");\nprint("@@R done 1");\n'
                                  'print("@@MMODE_OK@@");\nquit;\n')
     singular = find_singular()
-    singular.warm = WarmStarts(singular, 2)
-    singular.warm.fill()
+    warm = WarmStarts(singular, 2)
+    warm.fill()
     try:
         start = time.monotonic()
-        label, result = run_first(singular, {"a": script, "b": script}, timeout=20)
+        label, result = Runner.live(Launch(warm=warm)).first(
+            singular, {"a": script, "b": script}, timeout=20)
         assert result.values == {"done": "1"}
         assert time.monotonic() - start < 10
     finally:
-        singular.warm.close()
+        warm.close()
 
 
 @pytest.mark.singular
@@ -215,19 +217,18 @@ def test_an_error_inside_a_procedure_names_the_kept_script_line(tmp_path):
               + "first();\nsecond();\nprint(\"@@MMODE_OK@@\");\nquit;\n")
     line = script.splitlines().index("proc second()") + 1 + 3
     assert script.splitlines()[line - 1] == "  if (1) { notAProcedure(k); }"
-    for warm in (False, True):
-        singular = find_singular()
+    for warm in (None, WarmStarts(find_singular(), 1)):
         if warm:
-            singular.warm = WarmStarts(singular, 1)
-            singular.warm.fill()
+            warm.fill()
         try:
             with pytest.raises(SingularFailed) as e:
-                run_singular(singular, script, step="procs", timeout=30)
+                Runner.live(Launch(warm=warm)).run(find_singular(), script, step="procs",
+                                                   timeout=30)
             assert e.value.script_line.startswith(f"line {line}: ")
             assert "notAProcedure(k);" in e.value.script_line
         finally:
             if warm:
-                singular.warm.close()
+                warm.close()
 
 
 @pytest.mark.singular
@@ -240,12 +241,11 @@ def test_a_batch_of_points_that_hits_the_limit_leaves_its_other_points_a_run_eac
     from mmode.spec.reader import load_spec
     if len(os.sched_getaffinity(0)) < 2:
         pytest.skip("needs two cores for the batch 1+3")
-    from mmode.singular import Runner, run_singular
 
     def hang_on_batches(singular, script, *, step, timeout, **kw):
         if "-point1+3" in step:
             raise SingularTimeout(step, timeout, {})
-        return run_singular(singular, script, step=step, timeout=timeout, **kw)
+        return LIVE.run(singular, script, step=step, timeout=timeout, **kw)
 
     mechanism = load_spec(ROOT / "mechanisms" / "four-bar-equal-links.yaml")
     report = analysis.analyze(mechanism, analysis.Options(
@@ -263,15 +263,16 @@ def test_ctrl_c_during_the_race_leaves_no_process(fake):
     """KeyboardInterrupt while two runs race on warm processes: both process groups are
     killed, and the idle warm processes too."""
     singular = fake("sleep 47.25")
-    singular.warm = WarmStarts(singular, 3)
-    singular.warm.fill()
+    warm = WarmStarts(singular, 3)
+    warm.fill()
     script = PRELUDE + "quit;\n"
-    _interrupt_once(lambda: len(singular.warm.idle) <= 1)  # both runners have theirs
+    _interrupt_once(lambda: len(warm.idle) <= 1)  # both runners have theirs
     try:
         with pytest.raises(KeyboardInterrupt):
-            run_first(singular, {"a": script, "b": script}, timeout=20)
+            Runner.live(Launch(warm=warm)).first(singular, {"a": script, "b": script},
+                                                 timeout=20)
     finally:
-        singular.warm.close()
+        warm.close()
     time.sleep(0.3)
     assert _running("47.25") == []
 
@@ -351,7 +352,7 @@ BROKEN = _marked("notAProcedure(1);\n")
 @pytest.mark.singular
 def test_with_a_head_start_a_quick_first_runner_races_alone(tmp_path):
     # (the decomposition's race: minAssChar first finishes most small mechanisms alone)
-    label, result = run_first(find_singular(), {"a": QUICK, "b": QUICK}, timeout=20,
+    label, result = LIVE.first(find_singular(), {"a": QUICK, "b": QUICK}, timeout=20,
                               keep_dir=tmp_path, head_start=5)
     assert (label, result.values) == ("a", {"who": "quick"})
     assert sorted(p.name for p in tmp_path.glob("*.sing")) == ["a.sing"]  # b never started
@@ -360,7 +361,7 @@ def test_with_a_head_start_a_quick_first_runner_races_alone(tmp_path):
 @pytest.mark.singular
 def test_after_the_head_start_the_next_runner_joins_and_may_win(tmp_path):
     start = time.monotonic()
-    label, result = run_first(find_singular(), {"a": BUSY, "b": QUICK}, timeout=60,
+    label, result = LIVE.first(find_singular(), {"a": BUSY, "b": QUICK}, timeout=60,
                               keep_dir=tmp_path, head_start=0.2)
     assert (label, result.values) == ("b", {"who": "quick"})
     assert time.monotonic() - start >= 0.2
@@ -370,7 +371,7 @@ def test_after_the_head_start_the_next_runner_joins_and_may_win(tmp_path):
 @pytest.mark.singular
 def test_a_first_runner_that_fails_lets_the_next_start_without_waiting():
     start = time.monotonic()
-    label, result = run_first(find_singular(), {"a": BROKEN, "b": QUICK}, timeout=20,
+    label, result = LIVE.first(find_singular(), {"a": BROKEN, "b": QUICK}, timeout=20,
                               head_start=30)
     assert (label, result.values) == ("b", {"who": "quick"})
     assert time.monotonic() - start < 20  # not the 30 s head start

@@ -14,7 +14,7 @@ from mmode.stages import sampling
 from mmode.errors import SingularTimeout
 from mmode.algebra.polynomials import Poly
 from mmode.algebra.expressions import parse_polynomial
-from mmode.singular import LIVE, Runner, find_singular, run_singular
+from mmode.singular import LIVE, Runner, find_singular
 from mmode.spec.reader import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -115,7 +115,7 @@ def test_a_time_limit_keeps_what_was_found_and_reports_nothing_missing():
     """The sampling run stops half way: the samples of the finished sections stay,
     the report's status and not_computed are untouched (a picture, not a result)."""
     def stopped_half_way(singular, script, *, step, timeout, **kw):
-        result = run_singular(singular, script, step=step, timeout=timeout, **kw)
+        result = LIVE.run(singular, script, step=step, timeout=timeout, **kw)
         if "-sample" not in step:
             return result
         assert timeout <= sampling.SAMPLE_SECONDS  # min(--timeout, 60 s), like the certificate

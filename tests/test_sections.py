@@ -20,7 +20,7 @@ from mmode.stages.points import candidates as _candidates, section_values
 from mmode.algebra.polynomials import to_singular
 from mmode.singular.render import render_script
 from mmode.model.report import Field, IntersectionMultiplicity
-from mmode.singular import find_singular, run_singular
+from mmode.singular import LIVE, find_singular
 from mmode.spec.reader import load_spec
 
 NAMES = ["v1", "v2", "v3"]
@@ -42,7 +42,7 @@ def _run_points(prime, dimension, tries=(), values=None, modes=(), others=(),
                            others=list(others), other_parts=list(other_parts),
                            mode_sections=[], candidates=_forms(False) if small else NAMES,
                            small_forms=_forms(True) if small else None)
-    return run_singular(find_singular(), script, step="sections", timeout=60).values
+    return LIVE.run(find_singular(), script, step="sections", timeout=60).values
 
 
 def _gens(values, key):

@@ -28,7 +28,7 @@ def run_design_command(spec, *, output_format="terminal", keep_scripts=None, spe
         from mmode.batch.run import exit_status
         from mmode.design.reading import load_design
         from mmode.design.run import as_json, run_design, table
-        from mmode.singular import find_singular
+        from mmode.singular import Launch, Runner, find_singular
         from mmode.stages.context import Options
         design_spec = load_design(spec)  # bad input is said before anything runs
         run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
@@ -39,12 +39,11 @@ def run_design_command(spec, *, output_format="terminal", keep_scripts=None, spe
                                 no_cache=no_cache)
         keep_dir = keep_folder(keep_scripts, spec)
         singular = find_singular(singular_path)  # SingularNotFound: exit 3, said once
-        if max_time is not None:
-            singular.deadline = started + max_time
+        runner = Runner.live(Launch(deadline=None if max_time is None else started + max_time))
         if keep_dir is not None:
             say(f"keeping the design step's scripts in {keep_dir}")
         engine = Options(singular=singular, timeout=timeout, keep_dir=keep_dir,
-                         progress=None if quiet else say)
+                         progress=None if quiet else say, runner=runner)
         if not quiet:
             say(f"design: the special values of {design_spec.parameter}")
         progress = _Progress(quiet, err)

@@ -186,10 +186,10 @@ def run_analyze(spec, *, output_format="terminal", keep_scripts=None, timeout=30
 def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singular_path,
              decomposition, multiplicity, progress, max_time, memory_limit, wide, plots_dir,
              samples, plot_axes, cores) -> int:
-    from mmode.singular import WarmStarts, cpu_count, find_singular
+    from mmode.singular import LIVE, Launch, Runner, WarmStarts, cpu_count, find_singular
     cores = cpu_count(cores)  # resolved once, here: the stages read Options.cores
     limit = parse_memory_limit(memory_limit, cores)
-    warm = None
+    warm, runner = None, LIVE
     try:
         try:
             singular = find_singular(singular_path)
@@ -197,12 +197,12 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
             singular, missing = None, e  # a bad spec is said first (exit 2)
         else:
             missing = None
-            singular.memory_limit = limit
-            if max_time is not None:
-                singular.deadline = started + max_time
             # Singular starts loading its libraries now, while the rest of mmode is imported.
-            warm = singular.warm = WarmStarts(singular, cores)
+            warm = WarmStarts(singular, cores, memory_limit=limit)
             warm.fill_in_background()
+            runner = Runner.live(Launch(
+                memory_limit=limit, warm=warm,
+                deadline=None if max_time is None else started + max_time))
 
         from mmode.pipeline.analysis import Options, analyze as run
         from mmode.report.formats import OutputFormat
@@ -227,7 +227,7 @@ def _analyze(spec, out, started, *, output_format, keep_scripts, timeout, singul
                           timeout=timeout, keep_dir=keep_dir, multiplicity=multiplicity,
                           progress=say if progress else None,
                           pictures=samples or output_format == "html" or plots_dir is not None,
-                          cores=cores)
+                          cores=cores, runner=runner)
         report = run(mechanism, options)
         if plot_axes:
             report.mechanism = choose_plot_axes(to_json(report), plot_axes)["mechanism"]

@@ -12,10 +12,21 @@ Three walls, from the first to the last resort:
 - each process has an address-space limit (``--memory-limit``) and a CPU-time
   limit a little above its run's time limit, so even a process that escaped the
   other two stops by itself.
+
+What a Singular forks ends with its run: when a run ends, however it ends
+(:func:`end_run`), its process group is killed, and on Linux a sweep kills every
+process that still carries the run's mark (``MMODE_RUN`` in its environment, which
+children inherit) wherever it went: another group, a session of its own (``setsid``),
+reparented.  mmode is made a child subreaper (PR_SET_CHILD_SUBREAPER) when it first
+starts a Singular, so such orphans become its children, and the sweep reaps them
+(the ones it killed, and the run's own that ended by themselves) instead of init.
+A descendant that empties its environment and leaves the session escapes the
+sweep; the inherited CPU-time limit still ends it.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import queue
@@ -167,6 +178,113 @@ def _limit(proc, which: int, soft: int, hard: int) -> None:
         pass  # it has exited already, or the system refuses: the other walls stand
 
 
+_TOKENS = itertools.count(1)
+_SUBREAPER = threading.Lock()
+_subreaper_set = False
+
+
+def new_token() -> str:
+    """A mark for one Singular process and what it forks (``MMODE_RUN``): unique in
+    this mmode, and among the mmode processes running (it holds the pid)."""
+    _become_subreaper()
+    return f"{os.getpid()}-{next(_TOKENS)}"
+
+
+def _become_subreaper() -> None:
+    """Orphaned descendants become mmode's children, not init's (Linux 3.4 and later)."""
+    global _subreaper_set
+    with _SUBREAPER:
+        if _subreaper_set or not sys.platform.startswith("linux"):
+            return
+        _subreaper_set = True
+        try:
+            import ctypes
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER; refused: the sweep still kills
+        except (OSError, AttributeError):
+            pass
+
+
+def end_run(proc: subprocess.Popen) -> None:
+    """A run has ended (its process reaped, or about to be): SIGKILL to its process
+    group, then the sweep of what carries its mark elsewhere."""
+    forget(proc)
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    token = getattr(proc, "mmode_token", None)
+    if token:
+        sweep(f"MMODE_RUN={token}", session=proc.pid)
+
+
+def sweep(mark: str, session: int | None = None) -> None:
+    """Kill every process (but this one) whose environment holds ``mark`` (a
+    ``NAME=value`` entry), until none is left (one that forked meanwhile is found on
+    the next pass); reap those that are mmode's children, and the zombies among
+    mmode's children in ``session`` (a run's, once its leader is reaped).  Linux
+    only (/proc); elsewhere the process group and the rlimits stand."""
+    if not os.path.isdir("/proc/self"):
+        return
+    entry, me = mark.encode(), os.getpid()
+    for _ in range(10):
+        found = []
+        for name in os.listdir("/proc"):
+            if not name.isdigit() or int(name) == me:
+                continue
+            pid = int(name)
+            stat = _stat(pid)
+            if stat is None:
+                continue
+            state, ppid, sid = stat
+            if state == "Z":
+                if ppid == me and session is not None and sid == session != pid:
+                    _reap(pid)
+            elif entry in _environ(pid):
+                found.append((pid, ppid))
+        if not found:
+            return
+        for pid, _ in found:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+        for pid, ppid in found:
+            if ppid == me and pid != session:  # a run's leader is its Popen's to reap
+                _reap(pid, wait=1.0)
+
+
+def _stat(pid: int) -> tuple[str, int, int] | None:
+    """(state, parent pid, session) of a process, None if it is gone."""
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as f:
+            fields = f.read().rsplit(b")", 1)[1].split()
+        return fields[0].decode(), int(fields[1]), int(fields[3])
+    except (OSError, IndexError, ValueError):
+        return None
+
+
+def _environ(pid: int) -> list[bytes]:
+    try:
+        with open(f"/proc/{pid}/environ", "rb") as f:
+            return f.read().split(b"\0")
+    except OSError:  # gone, or another user's
+        return []
+
+
+def _reap(pid: int, wait: float = 0.0) -> None:
+    """Collect a child's exit (within ``wait`` seconds), if it is ours to collect."""
+    deadline = time.monotonic() + wait
+    while True:
+        try:
+            done, _ = os.waitpid(pid, os.WNOHANG)
+        except ChildProcessError:
+            return
+        if done or time.monotonic() >= deadline:
+            return
+        time.sleep(0.005)
+
+
 def kill_group(proc: subprocess.Popen, grace: float = 1.0) -> None:
     """SIGTERM to the process group, then SIGKILL: forked helpers die too."""
     try:
@@ -229,6 +347,8 @@ def kill_all(grace: float = 0.0) -> None:
             proc.wait(timeout=5)
         except subprocess.TimeoutExpired:
             pass
+    # What the Singulars of this mmode forked, wherever it went (see end_run).
+    sweep(f"MMODE_PARENT={os.getpid()}")
 
 
 class Terminated(BaseException):

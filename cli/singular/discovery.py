@@ -5,26 +5,21 @@ from __future__ import annotations
 
 import os
 import shutil
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from mmode.errors import SingularNotFound
 
-if TYPE_CHECKING:
-    from mmode.singular.process import WarmStarts
 
-
-@dataclass
+@dataclass(frozen=True)
 class Singular:
-    """A Singular binary that has been found; ``warm``: processes started ahead of need (see :class:`WarmStarts`), or None.
-    ``memory_limit``: bytes of address space for each process (None: no limit);
-    ``deadline``: a time.monotonic() after which no run may go on (``--max-time``)."""
+    """A Singular binary that has been found: its path, and its version where known
+    (``""`` until a run prints it; the report takes it from the runs).  How its runs
+    start (limits, the ``--max-time`` deadline, warm starts) is not the binary's:
+    see :class:`mmode.singular.process.Launch`."""
 
     path: str
-    warm: WarmStarts | None = field(default=None, repr=False, compare=False)
-    memory_limit: int | None = None
-    deadline: float | None = None
+    version: str = ""
 
 
 def cpu_count(requested: int | None = None) -> int:

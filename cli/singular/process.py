@@ -1,26 +1,30 @@
 """Running Singular: the one place a Singular process starts (argv, time and memory
-limits, process groups, warm starts, the race, cancellation).
+limits, process groups, warm starts, cancellation).  A run's result here is raw
+(:class:`Completed`: argv, exit status, output, seconds); the runner
+(:mod:`mmode.singular.runner`) reads it in Singular's dialect.
 
 Facts this relies on (../shared/notes/singular-driving.md): ``-q`` silently turns
-``--no-shell`` off, so it is never passed; a timed-out run is stopped by killing its
-whole process group, since library code may fork.
+``--no-shell`` off, so it is never passed; library code may fork, so when a run ends,
+however it ends, its whole process group is killed and whatever it left behind in
+other groups is swept (:func:`mmode.singular.children.sweep`).
 """
 
 from __future__ import annotations
 
 import os
-import signal
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from mmode.singular import children as processes
-from mmode.errors import ResourceLimit, SingularNotFound, SingularOutOfMemory, SingularTimeout
-from mmode.singular.dialect import PRELUDE, RunResult, parse_output, partial_values
+from mmode.errors import SingularNotFound, SingularTimeout
+from mmode.singular.dialect import PRELUDE
 from mmode.singular.discovery import Singular
+
 
 def command(singular: Singular, script_name: str | None) -> list[str]:
     """The argv of a run (of the script by that name; None: a script on stdin).  A fixed
@@ -37,8 +41,8 @@ class WarmStarts:
     holds only a pipe: when mmode exits, however it exits, it reads end-of-file and
     quits; :meth:`close` kills the idle ones at once."""
 
-    def __init__(self, singular: Singular, size: int):
-        self.singular, self.size = singular, size
+    def __init__(self, singular: Singular, size: int, memory_limit: int | None = None):
+        self.singular, self.size, self.memory_limit = singular, size, memory_limit
         self.idle: list[subprocess.Popen] = []
         self.starting = 0
         self.lock = threading.Lock()
@@ -84,15 +88,17 @@ class WarmStarts:
     def _spawn(self) -> subprocess.Popen | None:
         try:
             # No CPU limit yet: take() sets the run's when a script arrives.
+            token = processes.new_token()
             proc = processes.start(
-                command(self.singular, None), memory_limit=self.singular.memory_limit,
+                command(self.singular, None), memory_limit=self.memory_limit,
                 cpu_seconds=None, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE, cwd=self.home.name, env=_environment(self.home.name),
-                text=True)
+                stderr=subprocess.PIPE, cwd=self.home.name,
+                env=_environment(self.home.name, token))
+            proc.mmode_token = token
         except (OSError, ValueError):
             return None  # the cold start reports what is wrong
         try:
-            proc.stdin.write(PRELUDE)
+            proc.stdin.write(PRELUDE.encode())
             proc.stdin.flush()
         except BaseException as e:  # it died at once, or Ctrl-C: not used, not left
             processes.kill_group(proc)
@@ -123,35 +129,84 @@ class WarmStarts:
         for proc in idle:
             processes.kill_group(proc)
             proc.communicate()
+            processes.sweep(proc.mmode_token, session=proc.pid)
         with self.lock:
             while self.starting:
                 self.changed.wait()
         self.home.cleanup()
 
 
-def _environment(home: str) -> dict[str, str]:
+def _environment(home: str, token: str) -> dict[str, str]:
     # A minimal environment: SINGULARPATH and friends could swap libraries.  MMODE_PARENT
-    # lets a person (and the tests) tell which mmode a Singular belongs to.
+    # lets a person (and the tests) tell which mmode a Singular belongs to; MMODE_RUN
+    # marks one process and what it forks, for the sweep when its run ends.
     return {"PATH": os.defpath, "HOME": home, "LANG": "C.UTF-8",
-            "MMODE_PARENT": str(os.getpid())}
+            "MMODE_PARENT": str(os.getpid()), "MMODE_RUN": token}
+
+
+@dataclass(frozen=True)
+class Launch:
+    """How runs start, apart from the binary (:class:`Singular`): ``memory_limit``
+    bytes of address space for each process (None: no limit); ``deadline`` a
+    time.monotonic() after which no run may go on (``--max-time``); ``warm``
+    processes started ahead of need (:class:`WarmStarts`), or None."""
+
+    memory_limit: int | None = None
+    deadline: float | None = None
+    warm: WarmStarts | None = field(default=None, repr=False, compare=False)
+
+
+NO_LIMITS = Launch()
+
+
+@dataclass(frozen=True)
+class Completed:
+    """A finished run, raw: the command, the exit status, both output streams
+    (decoded; ``utf8`` False where they were not UTF-8, decoded then with
+    replacement characters), its seconds, and the time limit it had (``timeout``,
+    shortened by the deadline; ``whole_run``: the deadline was the shorter) and
+    whether that limit stopped it (``timed_out``: its process group was killed)."""
+
+    step: str
+    argv: list[str]
+    returncode: int
+    stdout: str
+    stderr: str
+    seconds: float
+    timeout: float
+    timed_out: bool = False
+    whole_run: bool = False
+    utf8: bool = True
 
 
 class Cancelled(Exception):
     """A run stopped because another run of a portfolio finished first."""
 
 
-def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
-                 keep_dir: Path | None = None,
-                 cancel: threading.Event | None = None) -> RunResult:
-    """Run one generated script and return its marked results.
+def _decoded(data: bytes | None) -> tuple[str, bool]:
+    """Output as text (newlines as text mode reads them) and whether it was UTF-8."""
+    data = data or b""
+    try:
+        text, utf8 = data.decode("utf-8"), True
+    except UnicodeDecodeError:
+        text, utf8 = data.decode("utf-8", "replace"), False
+    return text.replace("\r\n", "\n").replace("\r", "\n"), utf8
 
-    Raises SingularTimeout (process group killed), SingularOutOfMemory or
-    SingularFailed; with ``cancel`` set from another thread, kills the run and
-    raises Cancelled.  ``singular.deadline`` (``--max-time``) shortens ``timeout``.
+
+def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
+                 launch: Launch = NO_LIMITS, keep_dir: Path | None = None,
+                 cancel: threading.Event | None = None) -> Completed:
+    """Run one generated script and return what it printed (:class:`Completed`).
+
+    A run past its time limit is killed and returned with ``timed_out``; with
+    ``cancel`` set from another thread, the run is killed and Cancelled raised.
+    ``launch.deadline`` (``--max-time``) shortens ``timeout`` (past it, nothing
+    starts: SingularTimeout).  When the run ends, however it ends, its process group
+    is killed and whatever it started elsewhere is swept.
     """
     limit = timeout
-    if singular.deadline is not None:
-        timeout = min(timeout, singular.deadline - time.monotonic())
+    if launch.deadline is not None:
+        timeout = min(timeout, launch.deadline - time.monotonic())
         if timeout <= 0:
             raise SingularTimeout(step, 0.0, {}, whole_run=True)
     with tempfile.TemporaryDirectory(prefix="mmode-") as workdir:
@@ -164,57 +219,52 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
         # The command that re-runs the kept script by hand, and that a cold start runs.
         argv = command(singular, script_path.name)
         proc = None
-        if singular.warm is not None and script.startswith(PRELUDE):
-            proc = singular.warm.take()
+        if launch.warm is not None and script.startswith(PRELUDE):
+            proc = launch.warm.take()
         start = time.monotonic()
         if proc is not None:
             processes.set_limits(proc, memory_limit=None, cpu_seconds=timeout)
             _feed(proc, script[len(PRELUDE):])
         if proc is None:
+            token = processes.new_token()
             try:
-                proc = processes.start(argv, memory_limit=singular.memory_limit,
+                proc = processes.start(argv, memory_limit=launch.memory_limit,
                                        cpu_seconds=timeout, stdin=subprocess.DEVNULL,
                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                       cwd=folder, env=_environment(workdir), text=True)
+                                       cwd=folder, env=_environment(workdir, token))
             except OSError as e:
                 raise SingularNotFound(f"cannot start {singular.path}: {e.strerror}") from None
+            proc.mmode_token = token
         cancelled = _stop_on(cancel, proc)
+        timed_out = False
         try:
-            stdout, stderr = proc.communicate(timeout=max(0.0, start + timeout - time.monotonic()))
+            out, err = proc.communicate(timeout=max(0.0, start + timeout - time.monotonic()))
         except subprocess.TimeoutExpired:
+            timed_out = True
             processes.kill_group(proc)
-            stdout, stderr = proc.communicate()
-            _keep_output(step, stdout, stderr, keep_dir)
-            raise SingularTimeout(step, timeout, partial_values(stdout),
-                                  whole_run=timeout < limit) from None
+            out, err = proc.communicate()
         except BaseException:
             processes.kill_group(proc)
             proc.communicate()
             raise
         finally:
-            processes.forget(proc)
-            if singular.warm is not None:  # a core is free again: start the next one
+            # However the run ended: what it left in its group, and elsewhere, ends too.
+            processes.end_run(proc)
+            if launch.warm is not None:  # a core is free again: start the next one
                 try:
-                    singular.warm.fill_in_background()
+                    launch.warm.fill_in_background()
                 except RuntimeError:  # no thread to be had: the next run starts cold
                     pass
         seconds = time.monotonic() - start
-        if cancelled.is_set():
+        (stdout, out_utf8), (stderr, err_utf8) = _decoded(out), _decoded(err)
+        if cancelled.is_set() and not timed_out:
             stdout += "// mmode: stopped here, another run of the portfolio finished first\n"
             _keep_output(step, stdout, stderr, keep_dir)
             raise Cancelled(step)
         _keep_output(step, stdout, stderr, keep_dir)
-    if _out_of_memory(proc.returncode, stdout, stderr):
-        raise SingularOutOfMemory(step, singular.memory_limit, partial_values(stdout))
-    if proc.returncode == -signal.SIGXCPU:  # the backstop fired before the wall clock
-        raise SingularTimeout(step, timeout, partial_values(stdout))
-    return parse_output(step, argv, proc.returncode, stdout, stderr, seconds, script,
-                         singular.path)
-
-
-def _out_of_memory(returncode: int, stdout: str, stderr: str) -> bool:
-    # Singular exits 14 with "no more memory" when the address-space limit is hit.
-    return returncode == 14 and "no more memory" in stderr + stdout
+    return Completed(step, argv, proc.returncode, stdout, stderr, seconds, timeout,
+                     timed_out=timed_out, whole_run=timed_out and timeout < limit,
+                     utf8=out_utf8 and err_utf8)
 
 
 def _stop_on(cancel: threading.Event | None, proc: subprocess.Popen) -> threading.Event:
@@ -240,71 +290,16 @@ def _feed(proc: subprocess.Popen, text: str) -> None:
     (a script longer than the pipe holds must not wait for communicate()), then close
     it; communicate() is left only stdout and stderr to read."""
     pipe, proc.stdin = proc.stdin, None
+    data = text.encode()
 
     def write():
         try:
-            pipe.write(text)
+            pipe.write(data)
             pipe.close()
         except (OSError, ValueError):  # the process died or was killed: nothing to feed
             pass
 
     threading.Thread(target=write, daemon=True).start()
-
-
-def run_first(singular: Singular, scripts: dict[str, str], *, timeout: float,
-              keep_dir: Path | None = None,
-              head_start: float = 0.0) -> tuple[str, RunResult]:
-    """Run scripts concurrently (a portfolio); return the first that succeeds
-    as (label, result) and kill the others.  Fails only if all fail.
-
-    With ``head_start`` each script after the first starts only if none has succeeded
-    within that many seconds of the one before (at once when all started have
-    failed); each has the whole ``timeout`` from its own start."""
-    cancel = threading.Event()
-    outcome: dict[str, object] = {}
-    done = threading.Condition()
-
-    def won() -> bool:
-        return any(isinstance(r, RunResult) for r in outcome.values())
-
-    def work(label, script):
-        try:
-            result = run_singular(singular, script, step=label, timeout=timeout,
-                                  keep_dir=keep_dir, cancel=cancel)
-        except BaseException as e:  # noqa: BLE001 - handed to the caller below
-            result = e
-        with done:
-            outcome[label] = result
-            if isinstance(result, RunResult):
-                cancel.set()
-            done.notify_all()
-
-    threads = [threading.Thread(target=work, args=item, daemon=True) for item in scripts.items()]
-    started = []
-    try:
-        for t in threads:
-            if started and head_start > 0:
-                with done:
-                    done.wait_for(lambda: won() or len(outcome) == len(started), head_start)
-                    if won():
-                        break
-            t.start()
-            started.append(t)
-        with done:
-            while not won() and len(outcome) < len(started):
-                done.wait()
-    finally:  # Ctrl-C too: every runner kills its process group on cancel
-        cancel.set()
-        for t in started:
-            t.join()
-    for label, result in outcome.items():
-        if isinstance(result, RunResult):
-            return label, result
-    errors = [r for r in outcome.values() if not isinstance(r, Cancelled)]
-    # Of runs that all timed out, the one that got furthest has the partial results.
-    timeouts = sorted((e for e in errors if isinstance(e, ResourceLimit)),
-                      key=lambda e: len(e.values), reverse=True)
-    raise (timeouts or errors)[0]
 
 
 def _keep_output(step: str, stdout: str, stderr: str, keep: Path | None):

@@ -35,7 +35,9 @@ class Options:
     progress: Callable[[str], None] | None = None  # one line per step, for a person waiting
     multiplicity: str = "auto"  # "delta-adic" or "modular": that route everywhere (cross-checks)
     pictures: bool = False  # sample the modes' real points for the plots (a stage of its own)
-    runner: Runner = LIVE  # how Singular runs: live, or a replay of recorded output (tests)
+    # How Singular runs: live (Runner.live(Launch(...)): limits, --max-time, warm starts),
+    # or a replay of recorded output (tests).
+    runner: Runner = LIVE
     # The Singular processes that may run at once: --cores / $MMODE_CORES, resolved once
     # where the options are made (this default: the machine's, for library callers).
     # It decides how fast, never what is reported: no stage reads the machine's count,
@@ -139,7 +141,7 @@ class Context:
         """When Python work begun now must stop: ``seconds`` from now, or the whole
         analysis' --max-time if that comes first."""
         end = time.monotonic() + seconds
-        limit = self.options.singular.deadline
+        limit = self.options.runner.launch.deadline
         return end if limit is None else min(end, limit)
 
     @property
