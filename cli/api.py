@@ -88,7 +88,7 @@ class Analysis:
                 f"{len(r.modes)} modes, {len(r.singular_points)} singular points>")
 
 
-def analyze(spec, *, timeout: float = 300.0, max_time: float | None = None,
+def analyze(spec, *, timeout: float | None = 300.0, max_time: float | None = None,
             memory_limit: int | None = None, decomposition: str = "auto",
             multiplicity: str = "auto", singular: str | None = None,
             cores: int | None = None, keep_scripts: str | os.PathLike | None = None,
@@ -96,7 +96,7 @@ def analyze(spec, *, timeout: float = 300.0, max_time: float | None = None,
     """Analyse a mechanism: ``spec`` is a spec file's path, a spec's YAML text, or
     the spec as a mapping (what ``yaml.safe_load`` gives).  The keywords are the
     options of ``mmode analyze`` (docs/cli.md): ``timeout`` seconds per Singular run,
-    ``max_time`` seconds in all, ``memory_limit`` bytes per Singular process,
+    ``max_time`` seconds in all (each at least 0.1; None or inf: no limit), ``memory_limit`` bytes per Singular process,
     ``singular`` the binary, ``cores`` the Singular processes at once (it changes
     the speed, never the report), ``keep_scripts`` a folder for every generated
     script and its output, ``pictures`` sample the real modes for the figures.
@@ -106,12 +106,11 @@ def analyze(spec, *, timeout: float = 300.0, max_time: float | None = None,
     exception: the report says what finished (``status``)."""
     from mmode.pipeline.analysis import Options, analyze as run_stages
     from mmode.singular import Launch, Runner, WarmStarts, cpu_count, find_singular
-    from mmode.singular import children
+    from mmode.singular.limits import NO_LIMIT_SECONDS
 
     started = time.monotonic()
-    _check_limit("timeout", timeout)
-    if max_time is not None:
-        _check_limit("max_time", max_time)
+    timeout = _limit("timeout", timeout, NO_LIMIT_SECONDS)
+    max_time = _limit("max_time", max_time, None)
     mechanism = load(spec)
     binary = find_singular(singular)
     cores = cpu_count(cores)
@@ -127,8 +126,10 @@ def analyze(spec, *, timeout: float = 300.0, max_time: float | None = None,
                           cores=cores, runner=runner)
         return Analysis(run_stages(mechanism, options))
     finally:
+        # Each run ends its own processes however it ends (children.end_run); the warm
+        # ones end here. Not kill_all: another analysis in this process (a thread of a
+        # notebook) keeps its Singulars.
         warm.close()
-        children.kill_all()  # no Singular outlives the call
 
 
 def load(spec):
@@ -144,8 +145,10 @@ def load(spec):
     raise BadOption(f"spec: a path, YAML text or a mapping, not {type(spec).__name__}")
 
 
-def _check_limit(name: str, value) -> None:
-    import math
-    if isinstance(value, bool) or not isinstance(value, (int, float)) \
-            or not math.isfinite(value) or value <= 0:
-        raise BadOption(f"{name}: a finite positive number of seconds, not {value!r}")
+def _limit(name: str, value, unlimited):
+    """The CLI's reading of a time limit (mmode.singular.limits), a BadOption if bad."""
+    from mmode.singular.limits import time_limit
+    try:
+        return time_limit(value, unlimited)
+    except ValueError as e:
+        raise BadOption(f"{name}: {e}") from None

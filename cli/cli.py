@@ -3,12 +3,12 @@ which tests call directly (errors become messages there, at the boundary)."""
 
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
 import click
 
+from mmode.singular.limits import NO_LIMIT_SECONDS
 from mmode.version import __version__
 from mmode.commands.run import (at_the_boundary, run_analyze, run_batch_command, run_report,
                        run_sweep_command)
@@ -32,37 +32,24 @@ def cli():
 # "No limit" is this many seconds (11.6 days) inside: every wait mmode asks of the OS
 # (poll's milliseconds in a C int, setrlimit, Event.wait) takes it, where inf or 1e308
 # overflowed; a longer limit is no limit in practice.
-NO_LIMIT_SECONDS = 1e6
-
-
 class Seconds(click.ParamType):
-    """A time limit: a finite number of seconds, at least 0.1, or inf/none for no limit
-    (``unlimited`` stands for it); anything else (nan, negative, 1e400, text) is bad
-    input. Finite limits beyond NO_LIMIT_SECONDS are no limit as well."""
+    """A time limit (mmode.singular.limits.time_limit): a finite number of seconds, at
+    least 0.1, or inf/none for no limit (``unlimited`` stands for it); anything else
+    (nan, negative, 1e400, text) is bad input."""
 
     name = "SECONDS"
-    NO_LIMIT_WORDS = ("inf", "infinity", "none")
 
     def __init__(self, unlimited: float | None):
         self.unlimited = unlimited
 
     def convert(self, value, param, ctx):
-        if value is None or isinstance(value, (int, float)) and not isinstance(value, bool):
-            seconds = value
-        else:
-            text = str(value).strip()
-            if text.lower() in self.NO_LIMIT_WORDS:
-                return self.unlimited
-            try:
-                seconds = float(text)
-            except ValueError:
-                self.fail(f"{value!r} is not a number of seconds (nor inf or none).", param, ctx)
-        if seconds is None:
+        from mmode.singular.limits import time_limit
+        if value is None:
             return None
-        if not math.isfinite(seconds) or seconds < 0.1:
-            self.fail(f"{value!r} is not a finite number of seconds >= 0.1 (nor inf or none).",
-                      param, ctx)
-        return self.unlimited if seconds >= NO_LIMIT_SECONDS else float(seconds)
+        try:
+            return time_limit(value, self.unlimited)
+        except ValueError as e:
+            self.fail(f"{e}.", param, ctx)
 
 
 def analysis_options(command):

@@ -53,11 +53,26 @@ def test_a_bad_spec_raises_with_every_problem_named():
     assert "<mapping>" in str(e.value)
 
 
-@pytest.mark.parametrize("value", [float("nan"), float("inf"), 0, -1, "10", True])
-def test_a_bad_time_limit_is_bad_input(value):
+@pytest.mark.parametrize("value, why", [
+    (float("nan"), "nan is not a finite number of seconds >= 0.1 (nor inf or none)"),
+    (0, "0 is not a finite number of seconds >= 0.1 (nor inf or none)"),
+    (-1, "-1 is not a finite number of seconds >= 0.1 (nor inf or none)"),
+    (0.01, "0.01 is not a finite number of seconds >= 0.1 (nor inf or none)"),
+    ("ten", "'ten' is not a number of seconds (nor inf or none)"),
+    (True, "True is not a number of seconds (nor inf or none)")])
+def test_a_bad_time_limit_is_bad_input_as_on_the_command_line(value, why):
     with pytest.raises(BadOption) as e:
         mmode.analyze(FOUR_BAR, timeout=value)
-    assert str(e.value) == f"timeout: a finite positive number of seconds, not {value!r}"
+    assert str(e.value) == f"timeout: {why}"
+
+
+def test_the_api_reads_limits_as_the_cli_does():
+    from mmode.singular.limits import NO_LIMIT_SECONDS, time_limit
+    # no limit, and limits past what the OS arithmetic takes (1e308 overflowed it)
+    assert time_limit(float("inf"), NO_LIMIT_SECONDS) == NO_LIMIT_SECONDS
+    assert time_limit(1e308, NO_LIMIT_SECONDS) == NO_LIMIT_SECONDS
+    assert time_limit("none", None) is None and time_limit(None, None) is None
+    assert time_limit("2.5", None) == 2.5
 
 
 def test_import_mmode_is_cheap_and_the_api_is_lazy():
