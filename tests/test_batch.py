@@ -8,6 +8,7 @@ import subprocess
 import sys
 import time
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 
@@ -233,3 +234,32 @@ def test_a_report_from_the_cache_names_its_own_spec(tmp_path, capsys):
     assert result["cached"] is True
     report = json.loads((tmp_path / "out" / "two.json").read_text())
     assert report["mechanism"]["file"] == str(tmp_path / "two" / "two.yaml")
+
+
+def test_an_incomplete_or_bad_input_child_keeps_its_report_and_its_status():
+    from mmode.batch.run import child_result, exit_status
+    report = json.dumps({"status": "incomplete", "modes": []})
+    incomplete = child_result(Path("a.yaml"), 6, report, "mmode: 1 thing not computed\n", 1.0)
+    assert (incomplete.status, incomplete.exit_code) == ("incomplete", 6)
+    assert incomplete.report == {"status": "incomplete", "modes": []}
+    partial = child_result(Path("b.yaml"), 2, json.dumps({"status": "bad-input"}),
+                           "mmode: b.yaml:3:13: rotations[0]: ...\n", 1.0)
+    assert (partial.status, partial.exit_code, partial.report) == \
+        ("bad-input", 2, {"status": "bad-input"})
+    # a bug outranks an incomplete analysis; an incomplete one outranks ok
+    internal = child_result(Path("c.yaml"), 1, "", "mmode: internal error: X\n", 1.0)
+    ok = child_result(Path("d.yaml"), 0, json.dumps({"status": "ok"}), "", 1.0)
+    assert exit_status([incomplete, internal]) == 1
+    assert exit_status([ok, incomplete]) == 6
+    assert exit_status([incomplete, child_result(Path("e.yaml"), 4, "{}", "", 1.0)]) == 4
+    assert child_result(Path("f.yaml"), 0, "[]", "", 1.0).status == "internal-error"
+
+
+def test_the_cache_key_holds_the_declared_symmetries(tmp_path):
+    from mmode.batch.run import BatchOptions, cache_key
+    plain = tmp_path / "a.yaml"
+    plain.write_text("name: t\nvariables: [x, y]\nequations: ['(x^2+y^2-1)*(x^2+2*y^2-1)']\n")
+    declared = tmp_path / "b.yaml"
+    declared.write_text(plain.read_text() + "symmetries: ['(x y)']\n")
+    options = BatchOptions()
+    assert cache_key(plain, options, "S") != cache_key(declared, options, "S")

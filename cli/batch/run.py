@@ -24,8 +24,8 @@ from pathlib import Path
 
 from mmode.version import __version__
 from mmode.singular import children as processes
-from mmode.errors import (BadOption, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_LIMIT, EXIT_MISMATCH, EXIT_OK,
-                     EXIT_SINGULAR, SpecError)
+from mmode.errors import (BadOption, EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_INTERNAL, EXIT_LIMIT,
+                          EXIT_MISMATCH, EXIT_OK, EXIT_SINGULAR, SpecError)
 from mmode.batch.expectations import Mismatch, compare
 from mmode.batch.cache import (CacheUnusable, EntryIgnored, complete, entry_text, read_entry,
                                user_secret)
@@ -107,10 +107,11 @@ def find_specs(paths) -> list[Path]:
 
 def _severity(code: int) -> int:
     # which status a batch exits with when several differ: a bug first, then a failing
-    # Singular, bad input, a difference from the expectations, a limit
-    order = {EXIT_INTERNAL: 5, EXIT_SINGULAR: 4, EXIT_BAD_INPUT: 3, EXIT_MISMATCH: 2,
-             EXIT_LIMIT: 1, EXIT_OK: 0}
-    return order.get(code, 6)
+    # Singular, bad input, a difference from the expectations, a limit, an incomplete
+    # analysis (it ran to its end); anything else (a signal) above them all
+    order = {EXIT_INTERNAL: 6, EXIT_SINGULAR: 5, EXIT_BAD_INPUT: 4, EXIT_MISMATCH: 3,
+             EXIT_LIMIT: 2, EXIT_INCOMPLETE: 1, EXIT_OK: 0}
+    return order.get(code, 7)
 
 
 def exit_status(results: list[SpecResult]) -> int:
@@ -136,6 +137,8 @@ def cache_key(spec: Path, options: BatchOptions, singular_id: str) -> str | None
                      "equations": [to_singular(p, names) for p in m.equations],
                      # the same equations with or without rotations: not the same report
                      "rotations": [list(g) for g in m.rotations],
+                     # declared symmetries: checked, and in the report's group
+                     "symmetries": [s.text(m.variables) for s in m.symmetries],
                      **mechanism_json(m)},  # angles and drawing: in the report too
             "options": {"decomposition": options.decomposition,
                         "multiplicity": options.multiplicity}}
@@ -216,7 +219,7 @@ def default_cache_dir() -> Path:
 
 
 _STATUS_OF_EXIT = {EXIT_OK: "ok", EXIT_BAD_INPUT: "bad-input", EXIT_SINGULAR: "failed",
-                   EXIT_INTERNAL: "internal-error"}
+                   EXIT_INTERNAL: "internal-error", EXIT_INCOMPLETE: "incomplete"}
 
 
 def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None,
@@ -245,37 +248,47 @@ def _run_child(spec: Path, options: BatchOptions, cores: int, memory: str | None
     if on_start is not None:
         on_start(proc)
     stdout, stderr = processes.communicate(proc)
-    seconds = time.monotonic() - start
+    return child_result(spec, proc.returncode, stdout, stderr, time.monotonic() - start)
+
+
+def child_result(spec: Path, returncode: int, stdout: str, stderr: str,
+                 seconds: float) -> SpecResult:
+    """What one ``mmode analyze`` child's exit status and output say: its status, and
+    its report wherever it wrote one (done, limited, incomplete, a failed step, a spec
+    error only the results showed)."""
     lines = [line[len("mmode: "):] if line.startswith("mmode: ") else line
              for line in stderr.splitlines() if not line.startswith("mmode: keeping")]
     message = "; ".join(lines)
     report = None
-    if proc.returncode in (EXIT_OK, EXIT_LIMIT):
+    if returncode in (EXIT_OK, EXIT_LIMIT, EXIT_INCOMPLETE):
         try:
             report = json.loads(stdout)
         except ValueError:
+            report = None
+        if not isinstance(report, dict):
             return SpecResult(spec, "internal-error", EXIT_INTERNAL, seconds,
                               message="the analysis printed no JSON report")
-    elif proc.returncode == EXIT_SINGULAR and stdout.strip():
-        try:  # a failed step: the report of what finished before it
+    elif returncode in (EXIT_SINGULAR, EXIT_BAD_INPUT) and stdout.strip():
+        try:  # a failed step, or a spec error only the results showed: what finished
             report = json.loads(stdout)
         except ValueError:
             report = None
-    if proc.returncode == EXIT_LIMIT:
+        report = report if isinstance(report, dict) else None
+    if returncode == EXIT_LIMIT:
         status = report.get("status", "timeout")
-    elif proc.returncode < 0 or proc.returncode >= 128:
-        status, message = "failed", message or f"killed by signal {abs(proc.returncode) % 128}"
+    elif returncode < 0 or returncode >= 128:
+        status, message = "failed", message or f"killed by signal {abs(returncode) % 128}"
         return SpecResult(spec, status, EXIT_SINGULAR, seconds, message=message)
     else:
-        status = _STATUS_OF_EXIT.get(proc.returncode, "internal-error")
-    return SpecResult(spec, status, proc.returncode, seconds, report=report, message=message)
+        status = _STATUS_OF_EXIT.get(returncode, "internal-error")
+    return SpecResult(spec, status, returncode, seconds, report=report, message=message)
 
 
 def _check(result: SpecResult, expected: dict | None) -> SpecResult:
     """Compare the expectations: a spec with none passes if it ran."""
     if result.report is None or not expected:
         return result
-    partial_ok = bool(expected.get("time_limit")) and result.status == "timeout"
+    partial_ok = bool(expected.get("time_limit")) and result.status in ("timeout", "incomplete")
     if result.status != "ok" and not partial_ok:
         return result
     result.mismatches = compare(expected, result.report)
