@@ -79,6 +79,18 @@ def test_a_warm_run_that_ends_normally_leaves_nothing_behind(tmp_path):
     assert _left("301.2") == []
 
 
+@pytest.mark.singular
+def test_closing_the_warm_pool_leaves_nothing_of_its_idle_processes(tmp_path):
+    # an idle warm process's setsid'd child is found by its mark when the pool closes
+    # (the sweep was given the bare token, which no environment entry matches)
+    singular = _wrapper(tmp_path, "301.6", f'exec {shutil.which("Singular")} "$@"')
+    warm = WarmStarts(singular, 1)
+    warm.fill()
+    time.sleep(0.3)  # the wrapper has started its sleeps
+    warm.close()
+    assert _left("301.6") == []
+
+
 def test_a_run_stopped_by_its_time_limit_leaves_nothing_behind(tmp_path):
     singular = _wrapper(tmp_path, "301.3", "exec sleep 301.39")
     with pytest.raises(SingularTimeout):

@@ -67,7 +67,7 @@ class WarmStarts:
                     if keep:
                         self.idle.append(proc)
                 if proc is not None and not keep:  # closed meanwhile
-                    processes.kill_group(proc)
+                    processes.end_run(proc)  # its group, and what it started elsewhere
                     proc.communicate()
                 with self.lock:  # only now: close() waits for this
                     self.starting -= 1
@@ -127,9 +127,11 @@ class WarmStarts:
             self.closed = True
             idle, self.idle = self.idle, []
         for proc in idle:
-            processes.kill_group(proc)
+            # its group, then the sweep of its MMODE_RUN mark (a bare token, as here
+            # before, matched no environment entry: a setsid'd child of a warm
+            # process started after a run outlived close())
+            processes.end_run(proc)
             proc.communicate()
-            processes.sweep(proc.mmode_token, session=proc.pid)
         with self.lock:
             while self.starting:
                 self.changed.wait()
