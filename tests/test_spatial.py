@@ -242,3 +242,141 @@ def test_a_planar_loop_has_the_papers_modes_and_singular_points(tmp_path):
     assert {tuple(p["coordinates"]) for p in ours["singular_points"]} == \
         {relative_angles(p["coordinates"]) for p in paper["singular_points"]}
     assert len(ours["singular_points"]) == 3 and all(p["real"] for p in ours["singular_points"])
+
+
+# -- parallel manipulators -----------------------------------------------------------------
+
+def sandwich(q, b):
+    """q (0, b) q* as sympy quaternions: Q(q) b, the rotation of b scaled by |q|^2,
+    written here independently of mmode's matrix."""
+    qq = sp.Quaternion(*q)
+    r = qq * sp.Quaternion(0, *b) * sp.Quaternion(q[0], -q[1], -q[2], -q[3])
+    return sp.Matrix([sp.expand(r.b), sp.expand(r.c), sp.expand(r.d)])
+
+
+def test_the_parallel_3rps_is_the_hand_derived_one():
+    m = load_spec(MECHANISMS / "three-rps-parallel.yaml")
+    h = load_spec(MECHANISMS / "three-rps.yaml")
+    assert m.variables == h.variables and m.rotations == h.rotations == [("q0", "q1", "q2", "q3")]
+    xs, ours = sympy_equations(m)
+    _, theirs = sympy_equations(h)
+    assert up_to_scale(ours, xs) == up_to_scale(theirs, xs)
+    assert m.rotations_added == [True]  # the form declares the group; mmode adds |q|^2 = 1
+
+
+PARALLEL = """name: t
+parameters: {L: 7/2}
+spatial_linkage:
+  parallel:
+    base: {A: [1, 2, -1], C: [0, 0, 0]}
+    platform: {B: [1/2, -1, 3], D: [2, 0, 1]}
+    legs:
+      - {LEG}
+"""
+
+LEGS = [
+    ("{base: A, platform: B, joints: S}", "S", None, None),
+    ("{base: A, platform: B, joints: P-S, axis: [1, -2, 2]}", "PS", (1, -2, 2), None),
+    ("{base: A, platform: B, joints: P-S, axis: [1, -2, 2], length: 3}", "PS", (1, -2, 2), 3),
+    ("{base: A, platform: B, joints: R-P-S, axis: [0, 1, -1]}", "RPS", (0, 1, -1), None),
+    ("{base: A, platform: B, joints: RPS, axis: [0, 1, -1], length: 5/2}", "RPS", (0, 1, -1),
+     sp.Rational(5, 2)),
+    ("{base: A, platform: B, joints: E-S, axis: [3, 0, 4]}", "ES", (3, 0, 4), None),
+    ("{base: A, platform: B, joints: S-P-S, length: L}", "SPS", None, sp.Rational(7, 2)),
+    ("{base: A, platform: B, joints: U-P-S, length: 2}", "UPS", None, 2),
+    ("{base: C, platform: D, joints: S-S, length: 3}", "SS", None, 3),
+    ("{base: C, platform: D, joints: U-S, length: 1/3}", "US", None, sp.Rational(1, 3)),
+]
+
+
+@pytest.mark.parametrize("leg, kind, axis, length", LEGS)
+def test_each_leg_type_against_an_independent_derivation(leg, kind, axis, length):
+    # P = Q(q) b + t by the quaternion sandwich; each leg's constraint written from its
+    # definition (|P - A|^2 = L^2 in full, degree 4): with |q|^2 = 1 the same ideal.
+    m = parse_spec_text(PARALLEL.replace("{LEG}", leg))
+    xs, ours = sympy_equations(m)
+    q, t = xs[:4], sp.Matrix(xs[4:])
+    a, b = ((1, 2, -1), (sp.Rational(1, 2), -1, 3)) if "base: A" in leg else ((0, 0, 0), (2, 0, 1))
+    w = sandwich(q, b) + t - sp.Matrix(a)
+    want = {"S": list(w), "PS": list(w.cross(sp.Matrix(axis or (0, 0, 0)))),
+            "RPS": [w.dot(sp.Matrix(axis or (0, 0, 0)))], "ES": [w.dot(sp.Matrix(axis or (0, 0, 0)))]
+            }.get(kind, [])
+    if length is not None:
+        want.append(sp.expand(w.dot(w) - length ** 2))
+    unit = sum(x ** 2 for x in q) - 1
+    assert unit in ours
+    # {unit} is a Groebner basis: equal normal forms modulo it, up to constant factors,
+    # are generators of the same ideal together with it
+
+    def normal_forms(polys):
+        reduced = (sp.reduced(sp.expand(f), [unit], *xs, order="grevlex")[1] for f in polys)
+        return up_to_scale([f for f in reduced if f != 0], xs)
+    assert normal_forms(ours) == normal_forms(want) and normal_forms(want)
+
+
+@pytest.mark.parametrize("leg, expected", [
+    ("{base: A, platform: X, joints: S}",
+     "t.yaml:8:29: spatial_linkage.parallel.legs[0].platform: the leg does not reach the "
+     "platform: 'X' is not a platform point (platform points: B, D)"),
+    ("{base: Z, platform: B, joints: S}",
+     "t.yaml:8:16: spatial_linkage.parallel.legs[0].base: the leg does not reach the base: "
+     "'Z' is not a base point (base points: A, C)"),
+    ("{base: A, platform: B, joints: R-P-S, axis: [0, 0, 0]}",
+     "t.yaml:8:53: spatial_linkage.parallel.legs[0].axis: the axis has zero length (give a "
+     "nonzero direction)"),
+    ("{base: A, platform: B, joints: U-P-U, length: 2}",
+     "t.yaml:8:40: spatial_linkage.parallel.legs[0].joints: the joint sequence 'U-P-U' cannot "
+     "close the leg: it reaches the platform through U, which constrains the platform's "
+     "orientation: a leg ends in an S joint at the platform point here (U-P-U, R-P-R and "
+     "such legs are not yet derived)"),
+    ("{base: A, platform: B, joints: R-R-S}",
+     "t.yaml:8:40: spatial_linkage.parallel.legs[0].joints: the joint sequence 'R-R-S' cannot "
+     "close the leg: a leg's joints before its platform S are none, P, R-P, S-P, U-P, S, U or "
+     "E (the sequence R-R-S is not derived)"),
+    ("{base: A, platform: B, joints: R-P-S}",
+     "t.yaml:8:9: spatial_linkage.parallel.legs[0]: an R-P-S leg needs its axis (the R "
+     "joint's direction, 'axis: [x, y, z]')"),
+    ("{base: A, platform: B, joints: S-P-S}",
+     "t.yaml:8:9: spatial_linkage.parallel.legs[0]: an S-P-S leg with a free length "
+     "constrains nothing: give its 'length' (a rational or a name in parameters)"),
+    ("{base: A, platform: B, joints: S-P-S, length: M}",
+     "t.yaml:8:55: spatial_linkage.parallel.legs[0].length: 'M' is not an exact rational"),
+    ("{base: A, platform: B, joints: S, length: 1}",
+     "t.yaml:8:51: spatial_linkage.parallel.legs[0].length: an S leg has no length (its "
+     "platform point is the base point)"),
+])
+def test_parallel_problems_are_one_line_each_with_their_place(leg, expected):
+    assert text_problems(PARALLEL.replace("{LEG}", leg)) == [expected]
+
+
+def test_a_parallel_spec_declares_its_own_rotations():
+    text = PARALLEL.replace("{LEG}", "{base: A, platform: B, joints: S}")
+    assert text_problems(text + "rotations: [[q0, q1, q2, q3]]\n") == [
+        "t.yaml:9:12: rotations: give either spatial_linkage or variables/angles/equations, "
+        "not both"]
+    both = text.replace("  parallel:", "  loop: [{a: 1}]\n  parallel:")
+    assert text_problems(both) == [
+        "t.yaml:6:5: spatial_linkage.parallel: give either loop (a single loop) or parallel "
+        "(a platform and legs), not both"]
+
+
+def test_parallel_cli_exit_2_one_line(tmp_path, capsys):
+    spec = tmp_path / "bad.yaml"
+    spec.write_text(PARALLEL.replace("{LEG}", "{base: A, platform: B4, joints: S}"))
+    assert run_analyze(spec) == EXIT_BAD_INPUT
+    err = capsys.readouterr().err.splitlines()
+    assert err == [f"mmode: {spec}:8:29: spatial_linkage.parallel.legs[0].platform: the leg "
+                   "does not reach the platform: 'B4' is not a platform point (platform "
+                   "points: B, D)"]
+
+
+@pytest.mark.singular
+def test_the_parallel_3rps_and_the_hand_derived_spec_give_the_same_analysis():
+    ours = analyze_json(MECHANISMS / "three-rps-parallel.yaml")
+    theirs = analyze_json(MECHANISMS / "three-rps.yaml")
+    assert ours["variables"] == theirs["variables"]
+    assert summary(ours) == summary(theirs)
+    # Schadlbauer, Walter, Husty: two operation modes of 3 DOF
+    assert sorted(m["dimension"] for m in ours["modes"]) == [3, 3]
+    assert sorted(s["dimension"] for s in ours["singular_set"]) == [2]
+    assert len(ours["operation_modes"]) == len(theirs["operation_modes"]) == 2

@@ -149,16 +149,22 @@ def parse_spec_tree(root, filename: str) -> Mechanism:
     form = "spatial_linkage" if "spatial_linkage" in raw else "planar_linkage"
     linkage = raw.get(form)
     if form in raw:
-        for key in ("variables", "equations", "angles"):
+        for key in ("variables", "equations", "angles") + (
+                ("rotations",) if form == "spatial_linkage" else ()):
             if key in raw:
                 err((key,), f"give either {form} or variables/angles/equations, not both")
         if form == "spatial_linkage" and "planar_linkage" in raw:
             err(("planar_linkage",), "give either planar_linkage or spatial_linkage, not both")
         if v.problems or linkage is None:
             raise SpecError(v.problems)
-        derive = spatial_loop_equations if form == "spatial_linkage" else loop_equations
         try:
-            raw["variables"], raw["angles"], generated = derive(linkage, MAX_VARIABLES)
+            if form == "spatial_linkage":  # a parallel one also declares its rotations
+                derived = spatial_loop_equations(linkage, MAX_VARIABLES, raw.get("parameters"))
+                if len(derived) > 3:
+                    raw["rotations"] = derived[3]
+            else:
+                derived = loop_equations(linkage, MAX_VARIABLES)
+            raw["variables"], raw["angles"], generated = derived[:3]
         except ValueError as e:
             for problem in e.args[0]:
                 err(problem.keys, problem.message)
@@ -270,7 +276,9 @@ def parse_spec_tree(root, filename: str) -> Mechanism:
                      source=raw.get("source", ""), angles=angles, parameters=parameters,
                      expected=raw.get("expected") or {}, path=filename, drawing=drawing,
                      rotations=rotations, rotations_added=added,
-                     rotation_places=[place(filename, locate(("rotations", i)))
+                     rotation_places=[place(filename, locate(
+                         ("rotations", i) if form not in raw
+                         else ("spatial_linkage", "parallel", "pose")))
                                       for i in range(len(rotations))],
                      symmetries=symmetries,
                      symmetry_places=[place(filename, locate(("symmetries", i)))

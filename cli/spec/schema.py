@@ -32,6 +32,38 @@ _ANGLE = {"type": ["array", "object"], "minItems": 2, "maxItems": 2, "items": _R
           "additionalProperties": False, "properties": {"tan_half": _RATIONAL_VALUE},
           "description": "[cos, sin] (a rational point of the unit circle) or {tan_half: t}"}
 _EXPRESSION = {"type": ["string", "integer", "number"]}
+_POINT3 = {"type": "array", "minItems": 3, "maxItems": 3, "items": _RATIONAL_VALUE}
+_POINTS3 = {"type": "object", "propertyNames": {"pattern": f"^{_BODY}$"},
+            "additionalProperties": _POINT3}
+_PARALLEL = {
+    "type": "object", "additionalProperties": False, "required": ["base", "platform", "legs"],
+    "description": ("A platform joined to the base by legs; its pose is a unit quaternion "
+                    "and a translation (rotations: declared by the form)."),
+    "properties": {
+        "base": dict(_POINTS3, description="NAME: [x, y, z], the legs' base points"),
+        "platform": dict(_POINTS3, description=("NAME: [x, y, z], the legs' platform points "
+                                                "in the platform's frame")),
+        "pose": {"type": "object", "additionalProperties": False, "properties": {
+            "quaternion": {"type": "array", "minItems": 4, "maxItems": 4,
+                           "items": {"type": "string", "pattern": f"^{_NAME}$"}},
+            "translation": {"type": "array", "minItems": 3, "maxItems": 3,
+                            "items": {"type": "string", "pattern": f"^{_NAME}$"}}},
+                 "description": "the pose's variable names (default q0..q3, t1..t3)"},
+        "legs": {"type": "array", "minItems": 1, "maxItems": 24, "items": {
+            "type": "object", "additionalProperties": False,
+            "required": ["base", "platform", "joints"],
+            "properties": {
+                "base": {"type": "string", "pattern": f"^{_BODY}$"},
+                "platform": {"type": "string", "pattern": f"^{_BODY}$"},
+                "joints": {"type": "string", "description": (
+                    "from base to platform: S, P-S, R-P-S, E-S, S-P-S, U-P-S, S-S, U-S")},
+                "axis": dict(_POINT3, description=("the R joint's axis (R-P-S), the P "
+                                                   "joint's direction (P-S), the E joint's "
+                                                   "normal (E-S)")),
+                "length": {"type": ["string", "integer", "number"], "description": (
+                    "|P - A|: a rational or a name in parameters (free if absent)")}}}},
+    },
+}
 DRAWING_SCHEMA = {
     "type": "object",
     "additionalProperties": False,
@@ -142,11 +174,11 @@ SPEC_SCHEMA = {
         "spatial_linkage": {
             "type": "object",
             "additionalProperties": False,
-            "required": ["loop"],
             "description": ("Instead of variables/equations: a closed loop of joints by its "
                             "Denavit-Hartenberg parameters, T_i = Rz(theta_i) Tz(d_i) Tx(a_i) "
-                            "Rx(alpha_i), T_1 ... T_n = I (docs/spatial.md); mmode writes the "
-                            "loop-closure equations."),
+                            "Rx(alpha_i), T_1 ... T_n = I (loop), or a parallel manipulator "
+                            "by its base and platform points and legs (parallel) "
+                            "(docs/spatial.md); mmode writes the closure equations."),
             "properties": {
                 "loop": {"type": "array", "minItems": 1, "maxItems": 24, "items": {
                     "type": "object", "additionalProperties": False,
@@ -158,6 +190,7 @@ SPEC_SCHEMA = {
                                                 "d_NAME) instead of c<k>, s<k> (d<k>)"},
                         "a": _RATIONAL_VALUE, "d": _RATIONAL_VALUE,
                         "twist": _ANGLE, "angle": _ANGLE}}},
+                "parallel": _PARALLEL,
             },
         },
         "drawing": DRAWING_SCHEMA,

@@ -1,5 +1,6 @@
 """The ``spatial_linkage:`` spec form: a single closed loop of revolute (and prismatic)
-joints given by its Denavit-Hartenberg parameters.
+joints given by its Denavit-Hartenberg parameters (``loop:``), or a parallel manipulator
+given by its base and platform points and its legs' joints (``parallel:``, below).
 
 Joint i carries the frame transform (the classical DH convention)
 
@@ -48,9 +49,20 @@ _NOT_IN_A_LOOP = {
 }
 
 
-def spatial_loop_equations(spec: dict, max_variables: int = 200):
+def spatial_loop_equations(spec: dict, max_variables: int = 200, parameters=None):
     """Return (variables, angle pairs, equations as Polys) of a ``spatial_linkage:``
-    block, or raise ValueError with a list of LinkageProblem in ``args[0]``."""
+    block, and for a ``parallel:`` one also its rotation groups, or raise ValueError
+    with a list of LinkageProblem in ``args[0]``.  ``parameters`` are the spec's (raw
+    values), which a parallel leg's length may name."""
+    if "parallel" in spec and "loop" in spec:
+        raise ValueError([LinkageProblem(_ROOT + ("parallel",), (
+            "give either loop (a single loop) or parallel (a platform and legs), not both"))])
+    if "parallel" in spec:
+        return parallel_equations(spec["parallel"] or {}, max_variables, parameters)
+    if "loop" not in spec:
+        raise ValueError([LinkageProblem(_ROOT, (
+            "missing required key 'loop' (a single loop) or 'parallel' (a platform and "
+            "legs)"))])
     problems: list[LinkageProblem] = []
     joints = _read(spec, problems)
     variables: list[str] = []
@@ -277,3 +289,231 @@ def _primitive(p: Poly) -> Poly:
         factor = -factor
     return p.scale(factor)
 
+
+
+# -- parallel manipulators ---------------------------------------------------------------
+#
+# ``spatial_linkage: {parallel: ...}``: a base and a platform, each with named attachment
+# points (the platform's in its own frame), joined by legs, each a joint sequence from
+# base to platform.  The platform's pose is a unit quaternion q (Q(q), the quadratic
+# rotation matrix, is the rotation when |q| = 1; q and -q the same pose: the form
+# declares ``rotations: [q]``) and a translation t, so that a platform point b is at
+# P = Q(q) b + t.  Each leg ends at the platform in a spherical joint centred at b, whose
+# three angles are eliminated: the leg only says where P may be, given the rest of its
+# joints at the base point A.  A passive prismatic joint's length is eliminated too
+# (free unless the leg gives ``length:``); a U joint followed by P and S reaches the same
+# points as an S (its missing spin is the S's), so its angles go the same way.
+
+_POSE = ("q0", "q1", "q2", "q3"), ("t1", "t2", "t3")
+# joint sequence (hyphens dropped) -> what the leg says about P (docs/spatial.md)
+LEG_TYPES = {
+    "S": "P = A (the platform point is the base point)",
+    "PS": "P on the line through A along the axis",
+    "RPS": "P in the plane through A normal to the R axis",
+    "ES": "P in the plane through A normal to the E joint's axis",
+    "SPS": "|P - A| = length", "UPS": "|P - A| = length",
+    "SS": "|P - A| = length", "US": "|P - A| = length",
+}
+_NEEDS_AXIS = {"PS", "RPS", "ES"}
+_NEEDS_LENGTH = {"SPS", "UPS", "SS", "US"}
+_HAS_LENGTH = {"PS", "RPS"} | _NEEDS_LENGTH
+
+
+def _a(kind: str) -> str:
+    """'an R-P-S', 'a U-P-S': the article as the joint letter is read."""
+    return f"{'an' if kind[0] in 'RSE' else 'a'} {'-'.join(kind)}"
+
+
+def _point3(problems, keys, raw):
+    values = [_number(problems, keys + (i,), v) for i, v in enumerate(raw or [])]
+    return None if raw is None or None in values else values
+
+
+def _why_not(kind: str) -> str:
+    """Why a leg's joint sequence is not one mmode can close, naming the joint."""
+    if not kind:
+        return "a leg needs at least one joint"
+    bad = [j for j in kind if j not in "RPUSEC"]
+    if bad:
+        return f"'{bad[0]}' is not a joint type (R, P, U, S, E, C)"
+    if kind[-1] != "S":
+        return (f"it reaches the platform through {kind[-1]}, which constrains the platform's "
+                "orientation: a leg ends in an S joint at the platform point here "
+                "(U-P-U, R-P-R and such legs are not yet derived)")
+    if kind in ("PPS",):
+        return "two P joints in a row on one leg: write the leg's plane as an E-S leg"
+    return ("a leg's joints before its platform S are none, P, R-P, S-P, U-P, S, U or E "
+            f"(the sequence {'-'.join(kind)} is not derived)")
+
+
+def _parallel_read(spec, parameters, problems):
+    base_keys = _ROOT + ("parallel",)
+    points = {}
+    for side in ("base", "platform"):
+        points[side] = {}
+        for name, raw in (spec.get(side) or {}).items():
+            p = _point3(problems, base_keys + (side, name), raw)
+            if p is not None:
+                points[side][name] = p
+    pose = spec.get("pose") or {}
+    quaternion = tuple(pose.get("quaternion") or _POSE[0])
+    translation = tuple(pose.get("translation") or _POSE[1])
+    variables = list(quaternion + translation)
+    for i, name in enumerate(variables):
+        if name is None:
+            return None
+        if name in variables[:i]:
+            key = "quaternion" if i < 4 else "translation"
+            problems.append(LinkageProblem(base_keys + ("pose", key, i if i < 4 else i - 4),
+                                           f"'{name}' is twice in the pose"))
+    legs = []
+    for k, raw in enumerate(spec.get("legs") or []):
+        keys = base_keys + ("legs", k)
+        if raw is None:
+            continue
+        leg, ok = {}, True
+        for side in ("base", "platform"):
+            name = raw.get(side)
+            if name is None:
+                ok = False
+            elif name not in (spec.get(side) or {}):
+                known = ", ".join(spec.get(side) or {}) or "none"
+                problems.append(LinkageProblem(keys + (side,), (
+                    f"the leg does not reach the {side}: '{name}' is not a {side} point "
+                    f"({side} points: {known})")))
+                ok = False
+            elif name not in points[side]:
+                ok = False  # its coordinates were refused
+            else:
+                leg[side] = points[side][name]
+        kind = (raw.get("joints") or "").replace("-", "").upper()
+        if raw.get("joints") is None:
+            ok = False
+        elif kind not in LEG_TYPES:
+            problems.append(LinkageProblem(keys + ("joints",), (
+                f"the joint sequence {shown(raw['joints'])} cannot close the leg: "
+                + _why_not(kind))))
+            ok = False
+        leg["kind"] = kind
+        if "axis" in raw:
+            axis = _point3(problems, keys + ("axis",), raw["axis"])
+            if kind in LEG_TYPES and kind not in _NEEDS_AXIS:
+                problems.append(LinkageProblem(keys + ("axis",), (
+                    f"{_a(kind)} leg has no axis (only P-S, R-P-S and E-S legs do)")))
+                ok = False
+            elif axis is None:
+                ok = False
+            elif all(x == 0 for x in axis):
+                problems.append(LinkageProblem(keys + ("axis",), (
+                    "the axis has zero length (give a nonzero direction)")))
+                ok = False
+            leg["axis"] = axis
+        elif kind in _NEEDS_AXIS:
+            problems.append(LinkageProblem(keys, (
+                f"{_a(kind)} leg needs its axis (the "
+                f"{'R' if kind == 'RPS' else kind[0]} joint's direction, 'axis: [x, y, z]')")))
+            ok = False
+        if "length" in raw:
+            text = str(raw["length"])
+            if kind in LEG_TYPES and kind not in _HAS_LENGTH:
+                problems.append(LinkageProblem(keys + ("length",), (
+                    f"{_a(kind)} leg has no length (its platform point is the base "
+                    "point)" if kind == "S" else
+                    f"{_a(kind)} leg has no length")))
+                ok = False
+            elif text in (parameters or {}):
+                leg["length"] = _number(problems, ("parameters", text), parameters[text])
+                ok = ok and leg["length"] is not None
+            else:
+                leg["length"] = _number(problems, keys + ("length",), text)
+                ok = ok and leg["length"] is not None
+        elif kind in _NEEDS_LENGTH:
+            problems.append(LinkageProblem(keys, (
+                f"{_a(kind)} leg with a free length constrains nothing: give its "
+                "'length' (a rational or a name in parameters)")))
+            ok = False
+        if ok:
+            legs.append((k, leg))
+    if not spec.get("legs"):
+        problems.append(LinkageProblem(base_keys + ("legs",), "needs at least one leg"))
+    return quaternion, translation, legs
+
+
+def parallel_equations(spec: dict, max_variables: int = 200, parameters=None):
+    """(variables, angles (none), equations, rotation groups) of a ``parallel:`` block,
+    or raise ValueError with a list of LinkageProblem in ``args[0]``."""
+    problems: list[LinkageProblem] = []
+    read = _parallel_read(spec, parameters, problems)
+    if problems or read is None:
+        raise ValueError(problems)
+    quaternion, translation, legs = read
+    variables = list(quaternion + translation)
+    try:
+        derived = _legs(legs, len(variables), Budget())
+    except ExprError as e:
+        raise ValueError([LinkageProblem(_ROOT + ("parallel", "legs"), (
+            f"the legs' equations are too large to derive ({e})"))]) from None
+    out, seen = [], set()
+    for k, p in derived:
+        if p.is_zero():
+            continue
+        value = p.constant_value()
+        if value is not None:
+            raise ValueError([LinkageProblem(_ROOT + ("parallel", "legs", k), (
+                f"the leg cannot close: one of its equations is {value} whatever the "
+                "platform does"))])
+        p = _primitive(p)
+        if p not in seen:
+            seen.add(p)
+            out.append(p)
+    if not out:
+        raise ValueError([LinkageProblem(_ROOT + ("parallel", "legs"), (
+            "the legs constrain nothing (every leg's equations are zero): check them"))])
+    return variables, [], out, [quaternion]
+
+
+def _legs(legs, n, budget):
+    """(leg index, equation) for each leg: P = Q(q) b + t against the leg's joints."""
+    m = _Matrices(n, budget)
+    q = [Poly.var(n, i) for i in range(4)]
+    t = [Poly.var(n, 4 + i) for i in range(3)]
+    qq = [[m.times(q[i], q[j]) for j in range(4)] for i in range(4)]
+    two = Fraction(2)
+    # the quadratic rotation matrix of q (Q(q) Q(q)^T = |q|^4 I)
+    rot = [[qq[0][0] + qq[1][1] - qq[2][2] - qq[3][3], (qq[1][2] - qq[0][3]).scale(two),
+            (qq[1][3] + qq[0][2]).scale(two)],
+           [(qq[1][2] + qq[0][3]).scale(two), qq[0][0] - qq[1][1] + qq[2][2] - qq[3][3],
+            (qq[2][3] - qq[0][1]).scale(two)],
+           [(qq[1][3] - qq[0][2]).scale(two), (qq[2][3] + qq[0][1]).scale(two),
+            qq[0][0] - qq[1][1] - qq[2][2] + qq[3][3]]]
+
+    def dot(u, v):
+        total = Poly(n)
+        for x, y in zip(u, v):
+            total = m.plus(total, m.times(x, y))
+        return total
+
+    out = []
+    for k, leg in legs:
+        b = [m.const(x) for x in leg["platform"]]
+        rb = [dot(row, b) for row in rot]                              # Q(q) b
+        d = [t[i] - m.const(leg["base"][i]) for i in range(3)]        # t - A
+        w = [rb[i] + d[i] for i in range(3)]                          # P - A
+        kind, equations = leg["kind"], []
+        if kind == "S":
+            equations = w
+        elif kind == "PS":
+            u = [m.const(x) for x in leg["axis"]]
+            equations = [m.times(w[1], u[2]) - m.times(w[2], u[1]),
+                         m.times(w[2], u[0]) - m.times(w[0], u[2]),
+                         m.times(w[0], u[1]) - m.times(w[1], u[0])]
+        elif kind in ("RPS", "ES"):
+            equations = [dot(w, [m.const(x) for x in leg["axis"]])]
+        if "length" in leg:
+            # |P - A|^2 = |Q b|^2 + 2 (Q b).(t - A) + |t - A|^2, with |Q b|^2 = |b|^2 |q|^4
+            # written |b|^2 (|q|^2 = 1: the unit constraint is in the ideal): degree 3
+            bb = sum(x * x for x in leg["platform"])
+            equations = equations + [m.plus(dot(rb, d).scale(two), dot(d, d))
+                                     + m.const(bb - leg["length"] ** 2)]
+        out.extend((k, p) for p in equations)
+    return out
