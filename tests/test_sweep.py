@@ -108,3 +108,26 @@ def test_a_sweep_on_a_local_dask_cluster_gives_the_local_results(tmp_path, capsy
                 for p in json.loads(capsys.readouterr().out)["points"]]
 
     assert summaries(cluster="local") == summaries()
+
+
+def test_a_sweep_reads_keys_as_analyze_does_and_counts_a_value_once(tmp_path):
+    from mmode.batch.sweep import load_sweep
+    from mmode.errors import SpecError
+    twice = tmp_path / "twice.yaml"
+    twice.write_text("name: t\nvariables: [x, y]\nparameters:\n  r: [1/2, 0.5, 1, 2/2]\n"
+                     "equations: ['x^2 + y^2 - r^2', 'x - y']\n")
+    _, (axis,) = load_sweep(twice)
+    assert [str(v) for v in axis.values] == ["1/2", "1"]
+    duplicate = tmp_path / "duplicate.yaml"
+    duplicate.write_text("name: t\nvariables: [x, y]\nparameters:\n"
+                         "  r: {from: 1/2, to: 1, step: 1/2, to: 2}\n"
+                         "equations: ['x^2 + y^2 - r^2', 'x - y']\n")
+    with pytest.raises(SpecError) as e:
+        load_sweep(duplicate)
+    assert e.value.problems == [f"{duplicate}:4:36: parameters.r.to: duplicate key"]
+    complex_key = tmp_path / "complex.yaml"
+    complex_key.write_text("name: t\nvariables: [x, y]\nparameters:\n  ? [a, b]\n  : [1, 2]\n"
+                           "equations: ['x - y']\n")
+    with pytest.raises(SpecError) as e:
+        load_sweep(complex_key)
+    assert e.value.problems == [f"{complex_key}:4:5: parameters: keys must be plain names"]

@@ -73,9 +73,12 @@ def _rational(node, filename: str, key: str) -> Fraction:
 
 def load_sweep(path: Path) -> tuple[dict, list[Axis]]:
     """The spec as plain data (its swept parameters left out) and the axes."""
-    from mmode.spec.reader import compose_spec, place, plain_data, read_spec_text
+    from mmode.spec.reader import compose_spec, key_problems, place, plain_data, read_spec_text
     filename = str(path)
     root = compose_spec(read_spec_text(path), filename)
+    problems = key_problems(root, filename)  # as analyze's reader says them
+    if problems:
+        raise SpecError(problems)
     document = plain_data(root)
     if not isinstance(root, yaml.MappingNode) or not isinstance(document, dict):
         raise SpecError([f"{filename}:1:1: (top level): a spec is a mapping"])
@@ -96,7 +99,8 @@ def load_sweep(path: Path) -> tuple[dict, list[Axis]]:
             if not _NAME.match(str(knode.value)):
                 raise SpecError([f"{place(filename, knode)}: {key}: not a valid name (a "
                                  "letter, then letters, digits or _)"])
-            axes.append(Axis(str(knode.value), values))
+            # one value once, however written (1/2 and 0.5 are one point of the grid)
+            axes.append(Axis(str(knode.value), tuple(dict.fromkeys(values))))
     if not axes:
         raise SpecError([f"{filename}:1:1: parameters: nothing to sweep (give a parameter a "
                          "list, [1/2, 1], or a range, {from: 1/2, to: 2, step: 1/4})"])

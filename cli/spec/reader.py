@@ -335,3 +335,31 @@ def _add_unit_constraint(group, variables, equations, texts) -> bool:
     equations.append(unit)
     texts.append(" + ".join(f"{name}^2" for name in group) + " - 1")
     return True
+
+
+def key_problems(root, filename: str) -> list[str]:
+    """Every mapping key in the tree that is not a plain name or repeats one before it,
+    as the schema's own check says it (``FILE:LINE:COL: key: duplicate key``), in the
+    file's order: for the commands that read a spec's tree before the schema sees it
+    (sweep, design)."""
+    import yaml
+    from mmode.spec.yamlmarks import key_text
+    found, todo = [], [(root, ())]
+    while todo:
+        node, keys = todo.pop()
+        if isinstance(node, yaml.MappingNode):
+            seen = set()
+            for knode, vnode in node.value:
+                at = (knode.start_mark.line, knode.start_mark.column)
+                if not isinstance(knode, yaml.ScalarNode):
+                    found.append((at, f"{place(filename, knode)}: {key_text(keys)}: keys "
+                                      "must be plain names"))
+                    continue
+                if knode.value in seen:
+                    found.append((at, f"{place(filename, knode)}: "
+                                      f"{key_text(keys + (knode.value,))}: duplicate key"))
+                seen.add(knode.value)
+                todo.append((vnode, keys + (knode.value,)))
+        elif isinstance(node, yaml.SequenceNode):
+            todo += [(v, keys + (i,)) for i, v in enumerate(node.value)]
+    return [text for _, text in sorted(found)]
