@@ -286,8 +286,13 @@ def schema():
 
 @cli.command()
 @click.argument("spec", type=click.Path(dir_okay=False, exists=True, path_type=Path))
-@click.option("--format", "output_format", type=click.Choice(["terminal", "json"]),
-              default="terminal", show_default=True, help="The report on stdout.")
+@click.option("--format", "output_format",
+              type=click.Choice(["terminal", "json", "markdown", "html"]),
+              default="terminal", show_default=True,
+              help="The report on stdout (HTML: one page with the picture of the range).")
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False, path_type=Path),
+              help="Draw the parameter's range (the special values marked, the intervals "
+                   "coloured by their type) into this SVG file.")
 @click.option("--keep-scripts", type=click.Path(file_okay=False, path_type=Path),
               help="Write the design step's Singular script and its output into a folder "
                    "of this run's own under this one.")
@@ -301,8 +306,8 @@ def schema():
 @click.option("--quiet", "-q", is_flag=True, help="No progress on stderr.")
 @analysis_options
 @dask_options
-def design(spec, output_format, keep_scripts, specs_dir, jobs, cache_dir, no_cache, quiet,
-           timeout, max_time, memory_limit, singular_path, decomposition, multiplicity,
+def design(spec, output_format, plot_file, keep_scripts, specs_dir, jobs, cache_dir, no_cache,
+           quiet, timeout, max_time, memory_limit, singular_path, decomposition, multiplicity,
            scheduler, cluster, retries):
     """The exact values of SPEC's parameter, given as an open range {from: A, to: B},
     where the c-space changes (a singular fibre, a meeting of modes that changes, the
@@ -317,7 +322,7 @@ def design(spec, output_format, keep_scripts, specs_dir, jobs, cache_dir, no_cac
         jobs=jobs, cache_dir=cache_dir, no_cache=no_cache, quiet=quiet, timeout=timeout,
         max_time=max_time, memory_limit=memory_limit, singular_path=singular_path,
         decomposition=decomposition, multiplicity=multiplicity, scheduler=scheduler,
-        cluster=cluster, retries=retries))
+        cluster=cluster, retries=retries, plot_file=plot_file))
 
 
 def main():

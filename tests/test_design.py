@@ -9,6 +9,7 @@ tangent where sqrt(2) = r +- 1; see the specs' descriptions), checked with sympy
 import json
 from fractions import Fraction as F
 from itertools import product
+from pathlib import Path
 
 import pytest
 import sympy
@@ -203,3 +204,173 @@ def test_design_of_the_four_bar_end_to_end(tmp_path, capsys):
 
 def test_the_command_is_registered():
     assert "design" in cli.commands
+
+
+# -- Markdown, HTML and the picture (issue 25, item 5) --------------------------------
+
+HOSTILE = "<script>alert(1)</script> a*b*c and x_1_y"
+
+
+def _result(modes, real=True, tangential=False):
+    """An analysis report with ``modes`` modes of DOF 1 and, with ``tangential``, one
+    point where the first two meet with i = 2 (what facts() reads, nothing more)."""
+    from mmode.batch.run import SpecResult
+    points = [{"id": "q1", "real": True, "intersection_multiplicities": [
+        {"modes": [1, 2], "value": 2, "tangential": True}]}] if tangential else []
+    report = {"status": "ok", "modes": [{"dimension": 1, "real_motion": real}] * modes,
+              "singular_points": points}
+    return SpecResult(spec=Path("x.yaml"), status="ok", exit_code=0, seconds=0.1, report=report)
+
+
+def _design(tmp_path):
+    """A design over (0, 2) with two irrational special values, by construction: the
+    root of t^3 + 3t - 1 (about 0.3222, Cardano) and -1 + sqrt(2) (about 0.4142); the
+    second has two modes meeting tangentially on the interval after it.  No Singular."""
+    from mmode.design.discriminant import Discriminant
+    from mmode.design.run import Design, Row, describe
+    spec_path = _spec(tmp_path, "  l2: {from: 0, to: 2}")
+    spec_path.write_text(spec_path.read_text().replace("name: t", f"name: '{HOSTILE}'"))
+    spec = load_design(spec_path)
+    factors = {"whole.singular": [[-1, 3, 0, 1]], "pair.1.2.meeting": [[-1, 2, 1]]}
+    disc = Discriminant(1, [{"dimension": 1, "prime": ["c1 + l2*c2 + c3 - 1"]}], factors)
+    values, _ = special_values(factors, spec.low, spec.high)
+    rows = []
+    results = iter([_result(1), _result(2, real=False), _result(2, tangential=True)])
+    for left, right, sample in samples(values, spec.low, spec.high):
+        if not isinstance(left, F):
+            rows.append(Row(special=left))
+        rows.append(Row(left=left, right=right, sample=sample, result=next(results)))
+    describe(rows)
+    return Design(spec, disc, rows, [])
+
+
+def test_the_constructed_design_is_what_the_tests_below_assume(tmp_path):
+    design = _design(tmp_path)
+    specials = [r.special for r in design.rows if r.special is not None]
+    t = sympy.Symbol("t")
+    cardano = sympy.real_roots(t**3 + 3 * t - 1)[0]
+    assert len(specials) == 2
+    assert all(abs(s.numeric - float(e)) < 1e-9
+               for s, e in zip(specials, [cardano, sympy.sqrt(2) - 1]))
+    assert specials[0].low < cardano < specials[0].high
+    assert specials[1].text() == "-1 + sqrt(2)"
+    assert "3*t" in specials[0].text()  # a formula with * in it: emphasis if not code
+
+
+def _markdown_tokens(text):
+    from markdown_it import MarkdownIt
+    tokens = MarkdownIt("commonmark").enable("table").parse(text)
+    return tokens, [t for tok in tokens if tok.children for t in tok.children]
+
+
+def test_design_markdown_has_formulas_as_code_never_emphasis(tmp_path):
+    from mmode.design.formats import markdown
+    text = markdown(_design(tmp_path))
+    tokens, inline = _markdown_tokens(text)
+    assert not [t for t in inline if t.type in ("em_open", "strong_open")], text
+    assert not [t for t in tokens + inline if t.type in ("html_inline", "html_block")], text
+    code = [t.content for t in inline if t.type == "code_inline"]
+    assert "l2^2 + 2*l2 - 1" in code and "-1 + sqrt(2)" in code and "l2 = -1 + sqrt(2)" in code
+    assert any("t^3 + 3*t - 1" in c for c in code)
+    # the table: a header and 5 rows (3 intervals, 2 values), 7 columns each
+    rows = [t for t in tokens if t.type == "tr_open"]
+    assert len(rows) == 6
+    assert "Smooth transitions: two modes meet tangentially (i >= 2) at all of " \
+           "`-1 + sqrt(2) < l2 < 2`" in text
+    # the spec's name is text, shown as typed: its * and _ no emphasis, its < no HTML
+    heading = next(inline for tok, inline in zip(tokens, tokens[1:]) if tok.type == "heading_open")
+    assert "".join(c.content for c in heading.children) == f"mmode design: {HOSTILE}"
+
+
+def test_design_html_parses_has_the_picture_and_escapes_the_spec(tmp_path):
+    import base64
+    from html.parser import HTMLParser
+    from mmode.design.formats import html
+
+    class Tags(HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.tags, self.text, self.open = [], [], []
+
+        def handle_starttag(self, tag, attrs):
+            self.tags.append((tag, dict(attrs)))
+
+        def handle_data(self, data):
+            self.text.append(data)
+
+    page = html(_design(tmp_path))
+    tags = Tags()
+    tags.feed(page)
+    tags.close()
+    names = [t for t, _ in tags.tags]
+    assert "script" not in names and "<script>" not in page
+    assert "&lt;script&gt;alert(1)&lt;/script&gt; a*b*c and x_1_y" in page
+    assert all(a["src"].startswith("data:") for t, a in tags.tags if "src" in a)
+    img = [a for t, a in tags.tags if t == "img" and a.get("id") == "design-figure"]
+    assert len(img) == 1
+    svg = base64.b64decode(img[0]["src"].split(",", 1)[1]).decode()
+    assert svg.lstrip().startswith(("<?xml", "<svg")) and "l2 = -1 + sqrt(2)" in svg
+    text = " ".join("".join(tags.text).split())
+    assert "l2^2 + 2*l2 - 1" in text and "-1 + sqrt(2) < l2 < 2 (at 1)" in text
+    assert "Smooth transitions: two modes meet tangentially" in text
+    assert names.count("tr") == 1 + 2 + 1 + 5  # the values' table and the rows'
+
+
+def test_the_picture_marks_each_value_and_colours_each_interval_by_its_type(tmp_path):
+    import json as json_
+    from mmode.design.run import design_json
+    from mmode.report.figures import COLOURS, TANGENTIAL, design_figure, design_type
+    data = json_.loads(json_.dumps(design_json(_design(tmp_path))))
+    types = [design_type(c["facts"]) for c in data["cells"]]
+    assert types == ["1 mode, DOF 1, real", "2 modes, DOF 1,1, no real motion",
+                     "2 modes, DOF 1,1, real"]
+    svg = design_figure(data)
+    for label in ("l2 = -1 + sqrt(2)", "l2 = root of t^3 + 3*t - 1 in", *types):
+        assert label in svg, label
+    # three types, three colours (the first three of the palette), none for a fourth
+    for colour in COLOURS[:3]:
+        assert f"fill: {colour}" in svg
+    assert f"fill: {COLOURS[3]}" not in svg
+    assert "(tangential)" not in svg and TANGENTIAL not in svg  # no value is tangential
+    assert "value not analysed (irrational)" in svg
+
+
+def test_plot_must_be_svg_said_before_anything_runs(tmp_path, capsys):
+    spec = _spec(tmp_path, "  l2: {from: 0, to: 10}")
+    assert run_design_command(spec, quiet=True, no_cache=True,
+                              plot_file=tmp_path / "line.png") == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.strip().splitlines() == [
+        f"mmode: --plot {tmp_path / 'line.png'}: the picture is written as SVG: give a file "
+        "name ending in .svg"]
+
+
+def test_the_command_offers_every_format_and_plot():
+    params = {p.name: p for p in cli.commands["design"].params}
+    assert list(params["output_format"].type.choices) == ["terminal", "json", "markdown", "html"]
+    assert "plot_file" in params
+
+
+@pytest.mark.singular
+@pytest.mark.slow
+def test_the_four_bar_in_markdown_and_html_with_its_picture(tmp_path, capsys):
+    from mmode.report.figures import design_type
+    cache = tmp_path / "cache"
+    plot = tmp_path / "line.svg"
+    assert run_design_command(FOUR_BAR, output_format="markdown", quiet=True,
+                              cache_dir=cache, plot_file=plot) == 0
+    markdown_ = capsys.readouterr().out
+    _, inline = _markdown_tokens(markdown_)
+    assert not [t for t in inline if t.type in ("em_open", "strong_open")]
+    assert "| `l2 = 1` | 3 | 1,1,1 | 3 | 3 | 3 x i=1 | ok |" in markdown_  # the paper's 3 modes
+    svg = plot.read_text()
+    assert "l2 = 1" in svg and "l2 = 3" in svg
+    # Kapovich-Millson: one smooth real mode below 3, none beyond (the loop cannot close)
+    assert design_type({"modes": 1, "dof": [1], "real_motions": 1}) in svg
+    assert design_type({"modes": 1, "dof": [1], "real_motions": 0}) in svg
+    assert run_design_command(FOUR_BAR, output_format="html", quiet=True,
+                              cache_dir=cache) == 0  # the analyses from the cache
+    page = capsys.readouterr().out
+    assert page.startswith("<!DOCTYPE html>") and 'id="design-figure"' in page
+    assert "3 &lt; l2 &lt; 10" in page

@@ -1,6 +1,7 @@
 """What ``mmode design`` does (issue 25, one parameter): the exact special values of
 the spec's range parameter, an analysis at each rational one and inside each interval,
-the table and the tangential summary, or the JSON of docs/design.md."""
+the table and the tangential summary, or the JSON, Markdown or HTML of docs/design.md,
+and with ``--plot FILE`` the picture of the parameter line as SVG."""
 
 from __future__ import annotations
 
@@ -18,7 +19,8 @@ def run_design_command(spec, *, output_format="terminal", keep_scripts=None, spe
                        jobs=None, cache_dir=None, no_cache=False, quiet=False, timeout=300.0,
                        max_time=None, memory_limit=None, singular_path=None,
                        decomposition="auto", multiplicity="auto", scheduler=None,
-                       cluster=None, retries=None, out=None, err=None) -> int:
+                       cluster=None, retries=None, plot_file=None, out=None,
+                       err=None) -> int:
     """What `mmode design` does; returns the exit status."""
     out = out or sys.stdout
     started = time.monotonic()
@@ -31,6 +33,7 @@ def run_design_command(spec, *, output_format="terminal", keep_scripts=None, spe
         from mmode.singular import Launch, Runner, find_singular
         from mmode.stages.context import Options
         design_spec = load_design(spec)  # bad input is said before anything runs
+        check_plot(plot_file)
         run = batch_runner(scheduler=scheduler, cluster=cluster, retries=retries, jobs=jobs,
                            cache_dir=cache_dir)
         options = batch_options(timeout=timeout, max_time=max_time, memory_limit=memory_limit,
@@ -50,10 +53,48 @@ def run_design_command(spec, *, output_format="terminal", keep_scripts=None, spe
         with tempfile.TemporaryDirectory(prefix="mmode-design-") as scratch:
             design = run_design(Path(spec), options, engine, Path(specs_dir or scratch),
                                 progress, run=run, spec=design_spec)
-        out.write(as_json(design) if output_format == "json" else table(design))
+        out.write(render(design, output_format, as_json, table))
+        if plot_file is not None:
+            write_plot_file(design, plot_file)
         return exit_status(design.results) if design.results else EXIT_OK
 
     return at_the_boundary(_writing(work))
+
+
+def render(design, output_format, as_json, table) -> str:
+    if output_format == "json":
+        return as_json(design)
+    if output_format in ("markdown", "html"):
+        from mmode.design import formats
+        return getattr(formats, output_format)(design)
+    return table(design)
+
+
+def check_plot(plot_file) -> None:
+    """--plot FILE is an SVG file and needs matplotlib: said before anything runs."""
+    from mmode.errors import BadOption
+    if plot_file is None:
+        return
+    if Path(plot_file).suffix.lower() != ".svg":
+        raise BadOption(f"--plot {plot_file}: the picture is written as SVG: give a file "
+                        "name ending in .svg")
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        from mmode.errors import MissingDependency
+        from mmode.report.figures import MATPLOTLIB_MISSING
+        raise MissingDependency(f"--plot: {MATPLOTLIB_MISSING}") from None
+
+
+def write_plot_file(design, plot_file) -> None:
+    from mmode.design.formats import write_plot
+    from mmode.errors import BadOption
+    try:
+        write_plot(design, Path(plot_file))
+    except OSError as e:
+        raise BadOption(f"--plot {plot_file}: cannot write the file "
+                        f"({e.strerror or e})") from None
+    say(f"wrote the picture of {design.spec.parameter}'s range to {plot_file}")
 
 
 class _Progress:

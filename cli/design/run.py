@@ -175,15 +175,16 @@ def row_label(design: Design, row: Row) -> str:
     return f"{_end_text(row.left)} < {name} < {_end_text(row.right)}"
 
 
-def tangential_line(design: Design) -> str:
-    """The one line of part 3: where two modes meet tangentially (i >= 2)."""
+def tangential_line(design: Design, label=lambda text: text) -> str:
+    """The one line of part 3: where two modes meet tangentially (i >= 2); ``label``
+    writes a value or an interval (a code span in Markdown)."""
     where = []
     for row in design.rows:
         f = facts(row.result)
         if f and any(m["tangential"] for m in f["meetings"]):
-            where.append(row_label(design, row) if row.special is not None
-                         else f"all of {row_label(design, row)}")
-    unknown = [row_label(design, r) for r in design.rows
+            where.append(label(row_label(design, row)) if row.special is not None
+                         else f"all of {label(row_label(design, row))}")
+    unknown = [label(row_label(design, r)) for r in design.rows
                if r.result is None or r.result.status != "ok"]
     if where:
         line = "Smooth transitions: two modes meet tangentially (i >= 2) at " + \
@@ -193,6 +194,18 @@ def tangential_line(design: Design) -> str:
     if unknown:
         line += f" (not known at {'; '.join(unknown)})"
     return line
+
+
+def row_columns(row: Row) -> list[str]:
+    """A row's columns after its label: modes, DOF, singular points, real motions,
+    meetings (i), status."""
+    f = facts(row.result)
+    if f is None:
+        status = ("irrational: not computed" if row.special is not None and
+                  not row.special.rational else (row.result.status if row.result else "-"))
+        return ["-", "-", "-", "-", "-", status]
+    return [str(f["modes"]), ",".join(map(str, f["dof"])) or "-", str(f["singular_points"]),
+            str(f["real_motions"]), _meetings_text(f), f["status"]]
 
 
 def table(design: Design) -> str:
@@ -223,19 +236,10 @@ def table(design: Design) -> str:
             "status"]
     rows = [head]
     for row in design.rows:
-        f = facts(row.result)
         label = row_label(design, row)
         if row.sample is not None:
             label += f" (at {fraction_text(row.sample)})"
-        if f is None:
-            status = ("irrational: not computed" if row.special is not None and
-                      not row.special.rational else (row.result.status if row.result
-                                                     else "-"))
-            rows.append([label, "-", "-", "-", "-", "-", status])
-        else:
-            rows.append([label, str(f["modes"]), ",".join(map(str, f["dof"])) or "-",
-                         str(f["singular_points"]), str(f["real_motions"]),
-                         _meetings_text(f), f["status"]])
+        rows.append([label] + row_columns(row))
     widths = [max(len(r[k]) for r in rows) for k in range(len(head))]
     out = ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
     out.insert(1, "  ".join("-" * w for w in widths))
@@ -258,6 +262,11 @@ def _numeric(design: Design, value) -> dict:
 
 
 def as_json(design: Design) -> str:
+    return json.dumps(design_json(design), indent=2, ensure_ascii=True) + "\n"
+
+
+def design_json(design: Design) -> dict:
+    """The JSON of docs/design.md, as a dict (the picture is drawn from it)."""
     spec, disc = design.spec, design.discriminant
     name = spec.parameter
     special, cells = [], []
@@ -287,7 +296,7 @@ def as_json(design: Design) -> str:
             "special_at_ends": [fraction_text(e) for e in design.ends],
             "cells": cells,
             "tangential": tangential_line(design)}
-    return json.dumps(data, indent=2, ensure_ascii=True) + "\n"
+    return data
 
 
 def _poly(coefficients: list[int], name: str) -> str:

@@ -402,6 +402,96 @@ def linkage_figures(report: dict) -> list[tuple[str, str]]:
     return [(label, _svg(fig)) for label, fig in _linkage_figs(report)]
 
 
+# -- the parameter line of mmode design ---------------------------------------------
+
+NOT_COMPUTED_COLOUR = "#d9d9d9"
+
+
+def design_type(facts: dict | None) -> str | None:
+    """What colours an interval of the design picture: the number of modes, their DOF,
+    real or not (None: not analysed)."""
+    if not facts:
+        return None
+    modes = facts.get("modes", 0)
+    dof = ",".join(map(str, facts.get("dof") or [])) or "-"
+    real = "real" if facts.get("real_motions") else "no real motion"
+    return f"{modes} mode{'' if modes == 1 else 's'}, DOF {dof}, {real}"
+
+
+def _design_fig(design: dict):
+    """The range of the design parameter (``design``: the JSON of mmode design), each
+    special value marked and labelled, each open interval coloured by its type."""
+    from fractions import Fraction
+    from matplotlib.patches import Patch
+    from mmode.report.escaping import printable
+    _, Figure = _matplotlib()
+    (name, ends), = design["parameters"].items()
+    low, high = float(Fraction(ends["from"])), float(Fraction(ends["to"]))
+    specials = design.get("special_values", [])
+    cuts = [low] + [float(s["numeric"][name]) for s in specials] + [high]
+    types: dict = {}  # type -> colour, in the order met along the line
+
+    def colour(facts):
+        kind = design_type(facts)
+        if kind is None:
+            return NOT_COMPUTED_COLOUR
+        return types.setdefault(kind, COLOURS[len(types) % len(COLOURS)])
+
+    fig = Figure(figsize=(8, 2.6))
+    ax = fig.add_subplot(1, 1, 1)
+    for k, cell in enumerate(design.get("cells", [])[:len(cuts) - 1]):
+        facts = cell.get("facts")
+        ax.add_patch(_rectangle(cuts[k], cuts[k + 1], colour(facts), facts is None))
+    label_y = (0.78, 0.94)
+    for k, s in enumerate(specials):
+        x, facts = cuts[k + 1], s.get("facts")
+        tangential = bool(facts and any(m.get("tangential") for m in facts.get("meetings", [])))
+        ax.plot([x, x], [0.22, 0.68], color=TANGENTIAL if tangential else "black",
+                linewidth=1.4 if tangential else 0.9, zorder=3)
+        ax.plot([x], [0.45], marker="o", markersize=8, zorder=4,
+                markeredgecolor=TANGENTIAL if tangential else "black",
+                markerfacecolor="white" if facts is None else colour(facts))
+        text = printable(f"{name} = {s['values'][name]}") + (" (tangential)" if tangential
+                                                             else "")
+        ax.text(x, label_y[k % 2], text, ha="center", va="center", fontsize=8,
+                color=TANGENTIAL if tangential else "black")
+    ax.set_xlim(low, high)
+    ax.set_ylim(0, 1.05)
+    ax.set_yticks([])
+    for side in ("left", "right", "top"):
+        ax.spines[side].set_visible(False)
+    ax.set_xlabel(printable(name))
+    handles = [Patch(facecolor=c, edgecolor="none", label=t) for t, c in types.items()]
+    if any(c.get("facts") is None for c in design.get("cells", [])):
+        handles.append(Patch(facecolor=NOT_COMPUTED_COLOUR, edgecolor="none", hatch="//",
+                             label="interval not analysed"))
+    if any(s.get("facts") is None for s in specials):
+        from matplotlib.lines import Line2D
+        handles.append(Line2D([], [], linestyle="none", marker="o", markersize=7,
+                              markerfacecolor="white", markeredgecolor="black",
+                              label="value not analysed (irrational)"))
+    if handles:
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.32),
+                  ncol=min(3, len(handles)), fontsize=8, frameon=False)
+    mechanism = (design.get("mechanism") or {}).get("name") or ""
+    import textwrap
+    ax.set_title("\n".join(textwrap.wrap(f"{printable(mechanism)}: design of "
+                                         f"{printable(name)}", 90)), fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def _rectangle(left: float, right: float, colour: str, hatched: bool):
+    from matplotlib.patches import Rectangle
+    return Rectangle((left, 0.35), right - left, 0.2, facecolor=colour, edgecolor="none",
+                     hatch="//" if hatched else None, zorder=2)
+
+
+def design_figure(design: dict) -> str:
+    """SVG of :func:`_design_fig`: the parameter line of an mmode design run."""
+    return _svg(_design_fig(design))
+
+
 # -- files --------------------------------------------------------------------------
 
 def write_plots(report: dict, folder, projection=None) -> list[Path]:

@@ -135,6 +135,32 @@ def _read(path: Path) -> str:
     return text
 
 
+def design_page(design: dict, context: dict) -> str:
+    """The HTML report of ``mmode design`` (templates/report/design.html.j2): ``design``
+    its JSON (docs/design.md), ``context`` what the design layer words from it:
+    ``parameter`` (the name), ``range`` (text), ``generic`` (the generic modes, text),
+    ``values`` (list of {``text``, ``polynomial``, ``interval``, ``numeric``}: the
+    special values, their minimal polynomial where irrational), ``rows`` (list of
+    {``kind``: value or interval, ``label``, ``sample``, ``modes``, ``dof``,
+    ``singular_points``, ``real_motions``, ``meetings``, ``status``,
+    ``what_changes``}), ``tangential`` (the one line), ``notes`` (list[str]).  The
+    picture of the parameter line (:func:`mmode.report.figures.design_figure`) is
+    drawn here; without matplotlib the page says why there is none."""
+    figure, note = None, None
+    try:
+        from mmode.report.figures import design_figure
+        figure = svg_data_uri(design_figure(design))
+    except ImportError as e:
+        note = f"no picture: {_why_no_figures(e)}"
+    except Exception as e:  # noqa: BLE001 - MissingDependency, or a drawing bug
+        from mmode.errors import MissingDependency
+        note = (f"no picture: {e}" if isinstance(e, MissingDependency) else
+                f"the picture could not be drawn ({type(e).__name__}: {e}); please report "
+                "this with the JSON of mmode design")
+    return html_environment().get_template("design.html.j2").render(
+        design=design, figure=figure, figure_note=note, **context)
+
+
 class HtmlFormatter(Formatter):
     """The HTML report; ``scripts_dir`` is a --keep-scripts run folder to include."""
 
