@@ -374,3 +374,24 @@ def test_the_four_bar_in_markdown_and_html_with_its_picture(tmp_path, capsys):
     page = capsys.readouterr().out
     assert page.startswith("<!DOCTYPE html>") and 'id="design-figure"' in page
     assert "3 &lt; l2 &lt; 10" in page
+
+
+@pytest.mark.singular
+@pytest.mark.slow
+def test_the_readmes_design_run_is_what_the_command_prints(capsys):
+    """Each line of the README's trimmed design run (but the `...`) is a line of the
+    4-bar's terminal report, in its order; the values themselves are Kapovich-Millson's."""
+    text = (ROOT / "README.md").read_text()
+    block = text.split("## Designing", 1)[1].split("```text\n", 1)[1].split("\n```", 1)[0]
+    command, *shown = block.splitlines()
+    assert command == "$ mmode design mechanisms/designs/four-bar-coupler-range.yaml"
+    assert run_design_command(FOUR_BAR, quiet=True, no_cache=True) == 0
+    printed = capsys.readouterr().out.splitlines()
+    assert f"Special values of l2 in the range: " \
+           f"{', '.join(map(str, kapovich_millson(F(0), F(10))))}" in shown
+    at = 0
+    for line in shown:
+        if line == "...":
+            continue
+        assert line in printed[at:], line
+        at = printed.index(line, at) + 1
