@@ -13,7 +13,8 @@ For every mechanism in mechanisms/ (or those given):
     at most 10x; exchanged points of a symmetric mechanism should cost the same).
 Medians over --runs runs; ratios are baseline / mmode (speed-up) and
 mmode / floor (overhead).  Writes the results as JSON too (--json); --readme
-rewrites the tables of bench/README.md from bench/results.json and bench/spatial.json.
+rewrites the tables of bench/README.md from bench/results.json, bench/spatial.json and
+bench/design.json.
 
     python bench/run.py [--runs 5] [--bound 120] [--json bench/results.json] [SPEC ...]
     python bench/run.py --points-only [--runs 3] [--json FILE] [SPEC ...]  # that column
@@ -44,6 +45,7 @@ from mmode.spec.reader import load_spec
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import spatial  # noqa: E402  (bench/spatial.py: its table's rendering)
+import design  # noqa: E402  (bench/design.py: the mmode design row)
 
 ROOT = Path(__file__).resolve().parent.parent
 STAGES = ("decomposition", "singular_locus", "intersections", "points", "tangent_cones",
@@ -264,7 +266,8 @@ def render(results: dict) -> str:
 
 README = ROOT / "bench" / "README.md"
 BLOCKS = {"results": ("bench/results.json", render),
-          "spatial": ("bench/spatial.json", spatial.render)}
+          "spatial": ("bench/spatial.json", spatial.render),
+          "design": ("bench/design.json", design.render)}
 
 
 def with_tables(text: str) -> str:
