@@ -395,3 +395,30 @@ def test_the_readmes_design_run_is_what_the_command_prints(capsys):
             continue
         assert line in printed[at:], line
         at = printed.index(line, at) + 1
+
+
+def test_a_design_with_values_not_analysed_is_incomplete_not_ok(tmp_path):
+    # the two irrational values of the constructed design are found exactly but not
+    # analysed: the design is not done (issue 22's rule: ok only when all is done)
+    from mmode.design.run import design_json
+    design = _design(tmp_path)
+    assert len(design.not_computed) == 2
+    assert all(line.startswith("the analysis at l2 = ") and line.endswith("(irrational)")
+               for line in design.not_computed)
+    data = design_json(design)
+    assert data["status"] == "incomplete" and data["not_computed"] == design.not_computed
+    design.discriminant.open.append("pair.1.2")
+    assert design.not_computed[-1] == ("the special values of the meeting of generic modes "
+                                       "1 and 2, singular for every value of l2")
+
+
+@pytest.mark.parametrize("ranges, problem", [
+    ("  l2: {from: 0, to: 1, from: 1/2}", ":5:24: parameters.l2.from: duplicate key"),
+    ("  ? [a, b]\n  : {from: 0, to: 1}", ":5:5: parameters: keys must be plain names"),
+    ("  l2: {? [1]: 0, to: 1}", ":5:10: parameters.l2: keys must be plain names")])
+def test_design_reads_keys_as_analyze_does(tmp_path, ranges, problem):
+    # before: a complex key was an internal error, a duplicate one silently won
+    path = _spec(tmp_path, ranges)
+    with pytest.raises(SpecError) as e:
+        load_design(path)
+    assert e.value.problems == [f"{path}{problem}"]

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from mmode.commands.run import (_writing, at_the_boundary, batch_options, batch_runner,
                                 keep_folder, say)
-from mmode.errors import EXIT_OK
+from mmode.errors import EXIT_INCOMPLETE, EXIT_OK
 
 
 def run_design_command(spec, *, output_format="terminal", keep_scripts=None, specs_dir=None,
@@ -56,7 +56,13 @@ def run_design_command(spec, *, output_format="terminal", keep_scripts=None, spe
         out.write(render(design, output_format, as_json, table))
         if plot_file is not None:
             write_plot_file(design, plot_file)
-        return exit_status(design.results) if design.results else EXIT_OK
+        status = exit_status(design.results) if design.results else EXIT_OK
+        if status == EXIT_OK and design.not_computed:  # ok means all of it was done
+            say(f"incomplete: {len(design.not_computed)} thing"
+                f"{'s' if len(design.not_computed) > 1 else ''} not computed "
+                "(see not_computed)")
+            return EXIT_INCOMPLETE
+        return status
 
     return at_the_boundary(_writing(work))
 

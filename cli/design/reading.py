@@ -75,13 +75,16 @@ def _range(node, filename: str, key: str) -> tuple[Fraction, Fraction]:
 
 def load_design(path) -> DesignSpec:
     """The design spec at ``path``, checked; SpecError (exit 2) for bad input."""
-    from mmode.spec.reader import (compose_spec, parse_spec_tree, place, plain_data,
-                                   read_spec_text)
+    from mmode.spec.reader import (compose_spec, key_problems, parse_spec_tree, place,
+                                   plain_data, read_spec_text)
     path = Path(path)
     filename = str(path)
     root = compose_spec(read_spec_text(path), filename)
     if not isinstance(root, yaml.MappingNode):
         raise SpecError([f"{filename}:1:1: (top level): a spec is a mapping"])
+    problems = key_problems(root, filename)  # duplicate and complex keys, as analyze says
+    if problems:
+        raise SpecError(problems)
     document = plain_data(root)
     params = next((v for k, v in root.value if k.value == "parameters"), None)
     ranges = []

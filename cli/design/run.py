@@ -54,6 +54,28 @@ class Design:
     def results(self) -> list[SpecResult]:
         return [r.result for r in self.rows if r.result is not None]
 
+    @property
+    def not_computed(self) -> list[str]:
+        """What the design did not reach: special values not analysed (irrational),
+        modes or meetings singular for every value, whose own values are not computed.
+        Anything here makes the design incomplete (exit status 6), never ok."""
+        name = self.spec.parameter
+        out = [f"the analysis at {name} = {row.special.text()} (irrational)"
+               for row in self.rows if row.special is not None and not row.special.rational]
+        out += [f"the special values of {_open_words(label)}, singular for every value of "
+                f"{name}" for label in self.discriminant.open]
+        return out
+
+
+def _open_words(label: str) -> str:
+    """'mode.1' -> 'generic mode 1', 'pair.1.2' -> 'the meeting of generic modes 1 and 2'."""
+    parts = label.split(".")
+    if parts[0] == "mode" and len(parts) == 2:
+        return f"generic mode {parts[1]}"
+    if parts[0] == "pair" and len(parts) == 3:
+        return f"the meeting of generic modes {parts[1]} and {parts[2]}"
+    return label
+
 
 def facts(result: SpecResult | None) -> dict | None:
     """What a row shows of an analysis: modes, DOF, singular points, the meetings
@@ -295,7 +317,10 @@ def design_json(design: Design) -> dict:
             "special_values": special,
             "special_at_ends": [fraction_text(e) for e in design.ends],
             "cells": cells,
-            "tangential": tangential_line(design)}
+            "tangential": tangential_line(design),
+            # ok only when every special value was analysed and nothing is open
+            "status": "incomplete" if design.not_computed else "ok",
+            "not_computed": design.not_computed}
     return data
 
 
