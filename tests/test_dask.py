@@ -283,11 +283,11 @@ def test_a_running_cluster_gives_the_local_results_and_reports_what_fails(
     not_a_folder.write_text("")         # be written there
     r = mmode("batch", folder / PAPER[0], "--scheduler", scheduler, "--retries", "1",
               "--no-cache", "--out", not_a_folder / "reports", "--format", "json", "--quiet")
-    assert r.returncode == 2, r.stderr  # bad input, as on the local route
+    assert r.returncode == 2, r.stderr  # as on the local route: that spec failed its write
     (result,) = json.loads(r.stdout)["results"]
-    assert result["status"] == "bad-input"
+    assert result["status"] == "write-failed"
     assert result["message"].startswith("cannot write ")
-    assert result["message"].endswith(" on the Dask worker: Not a directory")
+    assert result["message"].endswith(": Not a directory on the Dask worker")
 
     # mmode stopped: the workers live on, this batch's analyses do not
     slow = own_copy(SLOW, tmp_path)

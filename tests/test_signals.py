@@ -273,3 +273,20 @@ def test_the_signal_tests_pass_under_nohup_and_setsid(launcher, tmp_path):
     assert failed == KNOWN_FAILURES[launcher], r.stdout[-4000:]
     skipped = {name for name, outcome in outcomes.items() if outcome == "skipped"}
     assert not skipped, (skipped, r.stdout[-2000:])
+
+
+def test_a_stop_signal_raised_where_python_cannot_unwind_still_stops_mmode():
+    # A SIGTERM landing in a weakref callback or a __del__ is "Exception ignored" to
+    # Python: the run went on, with a traceback on stderr (seen in CI under load).
+    code = ("import signal, sys, time\n"
+            "from mmode.singular import children\n"
+            "class Dies:\n"
+            "    def __del__(self):\n"
+            "        raise children.Terminated(signal.SIGTERM)\n"
+            "with children.termination_handlers():\n"
+            "    d = Dies(); del d\n"
+            "    time.sleep(5)\n"
+            "    print('went on')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=60)
+    assert (r.returncode, r.stdout, r.stderr) == (143, "", "mmode: terminated by SIGTERM\n")

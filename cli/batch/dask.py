@@ -180,11 +180,14 @@ def _outcome(distributed, future, spec: Path, seconds: float, retries: int) -> S
     """The spec's result, or its failure when the task did not give one."""
     if future.status == "finished":
         try:
-            return future.result()
+            result = future.result()
         except Exception as e:  # noqa: BLE001 - the result could not be fetched
             return SpecResult(spec, "failed", EXIT_SINGULAR, seconds,
                               message=f"its result was lost on the way back from the Dask "
                                       f"worker ({type(e).__name__}: {e})")
+        if result.status == "write-failed":  # the worker wrote it, on its own file system
+            result.message += " on the Dask worker"
+        return result
     if future.status == "error":
         error = future.exception()
         if isinstance(error, distributed.KilledWorker):  # the scheduler counted

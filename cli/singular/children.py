@@ -372,6 +372,8 @@ class termination_handlers:
 
     def __enter__(self):
         self.previous = {}
+        self.unraisable = sys.unraisablehook
+        sys.unraisablehook = _stop_where_it_cannot_unwind
         if threading.current_thread() is threading.main_thread():
             for sig in self.SIGNALS:
                 if signal.getsignal(sig) is signal.SIG_IGN:
@@ -382,4 +384,26 @@ class termination_handlers:
     def __exit__(self, *exc):
         for sig, handler in self.previous.items():
             signal.signal(sig, handler)
+        sys.unraisablehook = self.unraisable
         return False
+
+
+def _stop_where_it_cannot_unwind(unraisable) -> None:
+    """A stop signal's exception raised where Python cannot propagate it (a weakref
+    callback, a __del__) is printed as "Exception ignored" and dropped: the run would
+    go on.  Stop here instead, as the boundary would have: no Singular left, one line,
+    exit 128 + N (130 for Ctrl-C)."""
+    error = unraisable.exc_value
+    if isinstance(error, Terminated):
+        line, status = f"terminated by {signal.Signals(error.signum).name}", 128 + error.signum
+    elif isinstance(error, KeyboardInterrupt):
+        line, status = "interrupted", 130
+    else:
+        sys.__unraisablehook__(unraisable)
+        return
+    try:
+        kill_all()
+        sys.stderr.write(f"mmode: {line}\n")
+        sys.stderr.flush()
+    finally:
+        os._exit(status)
