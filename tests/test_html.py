@@ -351,3 +351,14 @@ def test_a_partial_report_says_what_is_missing():
     assert "INCOMPLETE: the points step hit --timeout 1 s" in text
     assert "Singular points none found before the limit." in text
     assert "Not computed What is not shown here is unknown, not absent: where V1 and V2 meet" in text
+
+
+def test_the_pictures_say_nothing_on_stderr_whatever_the_names(tmp_path):
+    # a name with a control character made matplotlib warn on stderr, raw ESC included
+    data = json.loads((REPORTS / "slider-crank.json").read_text())
+    data["mechanism"]["name"] = "slider \x1b]0;pwned\x07 crank"
+    path = tmp_path / "r.json"
+    path.write_text(json.dumps(data))
+    r = subprocess.run([sys.executable, "-m", "mmode", "report", str(path), "--format", "html"],
+                       capture_output=True, text=True, timeout=120)
+    assert (r.returncode, r.stderr) == (0, "")

@@ -608,3 +608,23 @@ def test_formulas_in_markdown_are_code_never_emphasis():
         assert not [t for t in inline if t.type in ("em_open", "strong_open")], path
         seen_code += sum(t.type == "code_inline" and "H(n) =" in t.content for t in inline)
     assert seen_code > 0  # the Hilbert-Samuel polynomials among them
+
+
+@pytest.mark.parametrize("change, key", [
+    (lambda d: d["singular_points"][0].__setitem__("id", "x" * 300000), "singular_points.0.id"),
+    (lambda d: d["singular_points"][0].__setitem__("id", "point one"), "singular_points.0.id"),
+    (lambda d: d["singular_points"][0]["intersection_multiplicities"][0].__setitem__(
+        "modes", [1, 99]), "singular_points.0.intersection_multiplicities.0.modes"),
+    (lambda d: d["singular_points"][0]["intersection_multiplicities"][0].__setitem__(
+        "modes", "12"), "singular_points.0.intersection_multiplicities.0.modes"),
+    (lambda d: d["singular_points"][0].__setitem__("modes", [True]),
+     "singular_points.0.modes")])
+def test_a_report_naming_what_it_does_not_hold_is_refused(change, key):
+    # before: accepted, then a KeyError in a formatter, or 25 s of HTML for a long id
+    data = json.loads((GOLDEN_REPORTS / "planes-meeting-in-a-line" / "recorded" /
+                       "report.json").read_text())
+    change(data)
+    with pytest.raises(BadOption) as e:
+        from_json(data, "r.json")
+    assert str(e.value) == (f"r.json: not a complete mmode analysis report ({key}: not a "
+                            "value of the shape mmode writes there)")

@@ -31,7 +31,7 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
         name = "<stdin>" if str(result) == "-" else str(result)
         try:
             raw = (sys.stdin.buffer.read(MAX_REPORT_BYTES + 1) if name == "<stdin>"
-                   else Path(result).open("rb").read(MAX_REPORT_BYTES + 1))
+                   else _read_regular_file(Path(result), MAX_REPORT_BYTES + 1, name))
             if len(raw) > MAX_REPORT_BYTES:
                 raise BadOption(f"{name}: larger than {MAX_REPORT_BYTES >> 20} MiB: no "
                                 "report mmode writes is that large")
@@ -61,6 +61,27 @@ def run_report(result, *, output_format="terminal", wide=False, scripts_dir=None
         return EXIT_OK
 
     return at_the_boundary(_writing(work))
+
+
+def _read_regular_file(path: Path, limit: int, name: str) -> bytes:
+    """At most ``limit`` bytes of a regular file, opened without blocking (a FIFO would
+    wait for a writer for ever) and checked before it is read."""
+    import stat
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise BadOption(f"{name}: not a regular file (a report is one)")
+        os.set_blocking(fd, True)
+        chunks, left = [], limit
+        while left > 0:
+            chunk = os.read(fd, min(left, 1 << 20))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            left -= len(chunk)
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
 
 
 def _no_constant(name: str):

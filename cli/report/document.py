@@ -50,7 +50,7 @@ def from_json(data, name: str = "the report") -> Report:
     bad = _foreign_shape(data)
     if bad:
         raise BadOption(f"{name}: not a complete mmode analysis report ({bad}: not a "
-                        "list of text of the length mmode writes)")
+                        "value of the shape mmode writes there)")
     try:
         report = Report.from_stored(_with_meetings(data))
         to_json(report)  # the derived keys (transition graph, angles) must compute
@@ -113,14 +113,16 @@ def _foreign_text(data, path=()) -> str | None:
 
 
 def _foreign_shape(data: dict) -> str | None:
-    """The first of the lists every report has that is not a list of text of the right
-    length (a crafted report formatted character by character otherwise)."""
+    """The key path of the first value that is not of the shape mmode writes: the lists
+    of text every report has (a crafted one is formatted character by character
+    otherwise), the points' ids, and the mode ids a point and its pairs name."""
     def texts(value, length=None):
         return isinstance(value, list) and all(isinstance(v, str) for v in value) and \
             (length is None or len(value) == length)
     variables = data.get("variables")
     if not texts(variables):
         return "variables"
+    mode_ids = {m.get("id") for m in data.get("modes") or [] if isinstance(m, dict)}
     for k, mode in enumerate(data.get("modes") or []):
         if not isinstance(mode, dict) or not texts(mode.get("generators")):
             return f"modes.{k}.generators"
@@ -134,6 +136,23 @@ def _foreign_shape(data: dict) -> str | None:
         for key in ("coordinates", "numeric"):
             if not texts(point.get(key), len(variables)):
                 return f"singular_points.{k}.{key}"
+        # what mmode writes: q3, q1.2 (a 300,000-character id took the HTML 25 s)
+        if not isinstance(point.get("id"), str) or not _POINT_ID.fullmatch(point["id"]):
+            return f"singular_points.{k}.id"
+        if not _ids(point.get("modes", []), mode_ids):
+            return f"singular_points.{k}.modes"
+        for j, im in enumerate(point.get("intersection_multiplicities") or []):
+            if not isinstance(im, dict) or not _ids(im.get("modes"), mode_ids) \
+                    or len(im["modes"]) != 2:
+                return f"singular_points.{k}.intersection_multiplicities.{j}.modes"
     return None
+
+
+_POINT_ID = re.compile(r"q[0-9]{1,6}(\.[0-9]{1,6})?")
+
+
+def _ids(value, known: set) -> bool:
+    """A list of mode ids of this report (ints, not bools)."""
+    return isinstance(value, list) and all(type(v) is int and v in known for v in value)
 
 

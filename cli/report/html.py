@@ -29,6 +29,7 @@ escapes them.
 from __future__ import annotations
 
 import base64
+import contextlib
 from dataclasses import asdict
 from functools import lru_cache
 from pathlib import Path
@@ -90,14 +91,26 @@ def draw_figures(data: dict) -> dict:
                 "note": f"no figures: {_why_no_figures(e)}"}
     from mmode.errors import MissingDependency
     try:
-        return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
-                "linkages": list(linkage_figures(data)), "note": None}
+        with _quiet_matplotlib():
+            return {"modes": mode_figure(data), "graph": transition_graph_figure(data),
+                    "linkages": list(linkage_figures(data)), "note": None}
     except MissingDependency as e:  # an installation to complete, not a bug to report
         return {"modes": None, "graph": None, "linkages": [], "note": f"no figures: {e}"}
     except Exception as e:  # a drawing bug must not cost the analysis it would show
         return {"modes": None, "graph": None, "linkages": [],
                 "note": f"the figures could not be drawn ({type(e).__name__}: {e}); "
                         "please report this with the JSON report"}
+
+
+@contextlib.contextmanager
+def _quiet_matplotlib():
+    """matplotlib's warnings (a glyph missing for a character of a name, a layout that
+    does not fit) went to stderr with the report's own characters, controls included:
+    a picture's imperfection is not the user's business, and stderr is mmode's."""
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        yield
 
 
 def write_plots(data: dict, folder: Path) -> tuple[list[Path], str | None]:
@@ -108,7 +121,8 @@ def write_plots(data: dict, folder: Path) -> tuple[list[Path], str | None]:
     except ImportError as e:
         return [], _why_no_figures(e)
     try:
-        written = write(data, folder)
+        with _quiet_matplotlib():
+            written = write(data, folder)
     except OSError:
         raise  # the folder: bad input, said by the CLI
     except Exception as e:  # noqa: BLE001 - a picture is never worth the report
