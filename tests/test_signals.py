@@ -32,7 +32,9 @@ SMALL_SPECS = [GOLDEN / "cusp-and-two-lines" / "spec.yaml",
 MESSAGES = {"SIGINT": "mmode: interrupted", "SIGTERM": "mmode: terminated by SIGTERM",
             "SIGHUP": "mmode: terminated by SIGHUP"}
 ENDS_WITHIN = 5.0  # seconds from the signal to mmode's exit
-RUNS_PER_SPEC = int(os.environ.get("MMODE_SIGNAL_RUNS", "70"))  # 210 runs in all
+# 90 runs in all here (about a minute and a half under CI); MMODE_SIGNAL_RUNS=70 gives
+# the 210 of the campaign the notes report
+RUNS_PER_SPEC = int(os.environ.get("MMODE_SIGNAL_RUNS", "30"))
 
 
 def _children(pid) -> list[int]:

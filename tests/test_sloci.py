@@ -101,8 +101,11 @@ def test_a_non_radical_ideal_keeps_the_elimpart_route(tmp_path, monkeypatch):
 
 # The Tsai in both forms is left out: elimpart's minors of its big mode (over a million
 # in the unit-quaternion form) do not finish; that is why the input route exists.
+# The spatial_linkage twins of hand-derived specs (bennett-4r-dh, three-rps-parallel,
+# ...) have those specs' ideals (tests/test_spatial.py): the routes are compared once.
 LIBRARY = sorted(p for p in (ROOT / "mechanisms").glob("*.yaml")
-                 if p.stem not in ("tsai-3upu", "tsai-3upu-unit-quaternion"))
+                 if p.stem not in ("tsai-3upu", "tsai-3upu-unit-quaternion")
+                 and not p.stem.endswith(("-dh", "-parallel")))
 
 
 @pytest.mark.singular
