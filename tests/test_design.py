@@ -422,3 +422,15 @@ def test_design_reads_keys_as_analyze_does(tmp_path, ranges, problem):
     with pytest.raises(SpecError) as e:
         load_design(path)
     assert e.value.problems == [f"{path}{problem}"]
+
+
+def test_a_design_whose_analyses_did_not_all_end_ok_is_incomplete(tmp_path):
+    # reviewer: --timeout 0.3 left rows 'incomplete' while the JSON said status ok
+    from mmode.design.run import design_json
+    design = _design(tmp_path)
+    row = next(r for r in design.rows if r.result is not None)
+    row.result.status = "timeout"
+    data = design_json(design)
+    assert data["status"] == "incomplete"
+    assert data["not_computed"][-1] == ("the analysis at 0 < l2 < root of t^3 + 3*t - 1 in "
+                                        "(1/4, 3/8) (status timeout)")

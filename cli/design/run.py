@@ -64,6 +64,11 @@ class Design:
                for row in self.rows if row.special is not None and not row.special.rational]
         out += [f"the special values of {_open_words(label)}, singular for every value of "
                 f"{name}" for label in self.discriminant.open]
+        # an analysis that did not end ok (a limit, a failed step, incomplete) is part of
+        # the design not done either
+        out += [f"the analysis at {row_label(self, row)} (status {row.result.status})"
+                for row in self.rows
+                if row.result is not None and row.result.status != "ok"]
         return out
 
 
