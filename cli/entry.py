@@ -7,6 +7,8 @@ import sys
 
 
 def main() -> None:
+    from mmode.singular import children
+    children.REAP_ORPHANS = True  # the command owns its process: orphans are its to end
     try:
         from mmode.cli import main as run
         run()

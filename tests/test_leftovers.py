@@ -86,9 +86,26 @@ def test_closing_the_warm_pool_leaves_nothing_of_its_idle_processes(tmp_path):
     singular = _wrapper(tmp_path, "301.6", f'exec {shutil.which("Singular")} "$@"')
     warm = WarmStarts(singular, 1)
     warm.fill()
-    time.sleep(0.3)  # the wrapper has started its sleeps
+    deadline = time.monotonic() + 20  # the wrapper has started both its sleeps
+    while len(_left("301.6")) < 2 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert len(_left("301.6")) == 2  # else the test would prove nothing
     warm.close()
     assert _left("301.6") == []
+
+
+@pytest.mark.singular
+def test_a_child_holding_singulars_output_does_not_make_a_finished_run_a_timeout(tmp_path):
+    # a forking wrapper or library: its child keeps stdout open after Singular quits;
+    # the run waited for the pipe to the time limit and read as a timeout (reviewer)
+    path = tmp_path / "Singular"
+    path.write_text(f"#!/bin/sh\nsleep 301.71 &\nexec {shutil.which('Singular')} \"$@\"\n")
+    path.chmod(path.stat().st_mode | stat.S_IEXEC)
+    start = time.monotonic()
+    result = LIVE.run(Singular(str(path)), QUICK, step="s", timeout=30)
+    assert result.values == {"who": "quick"}
+    assert time.monotonic() - start < 15  # not the 30 s limit
+    assert _left("301.7") == []
 
 
 def test_a_run_stopped_by_its_time_limit_leaves_nothing_behind(tmp_path):

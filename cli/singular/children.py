@@ -29,6 +29,7 @@ from __future__ import annotations
 import itertools
 import math
 import os
+import secrets
 import queue
 import shutil
 import signal
@@ -145,9 +146,22 @@ def forget(proc: subprocess.Popen) -> None:
         _LIVE.discard(proc)
 
 
+# Marks no other process can carry by chance: a pid repeats across PID namespaces (a
+# container's mmode seen in the host's /proc), a random part does not.
+_NONCE = secrets.token_hex(8)
+
+
+def owner_mark() -> str:
+    """``MMODE_OWNER=<pid>-<nonce>``: in every child's environment, and what kill_all
+    sweeps for (MMODE_PARENT stays for a person: it is only the pid)."""
+    return f"MMODE_OWNER={os.getpid()}-{_NONCE}"
+
+
 def start(argv: list[str], *, memory_limit: int | None, cpu_seconds: float | None,
           **kwargs) -> subprocess.Popen:
     """Start argv in a session of its own, tied to mmode's life, with its limits."""
+    name, value = owner_mark().split("=", 1)
+    kwargs["env"] = {**(kwargs.get("env") or os.environ), name: value}
     proc = _SPAWNER.popen(argv, start_new_session=True, **kwargs)
     set_limits(proc, memory_limit=memory_limit, cpu_seconds=cpu_seconds)
     return proc
@@ -187,14 +201,19 @@ def new_token() -> str:
     """A mark for one Singular process and what it forks (``MMODE_RUN``): unique in
     this mmode, and among the mmode processes running (it holds the pid)."""
     _become_subreaper()
-    return f"{os.getpid()}-{next(_TOKENS)}"
+    return f"{os.getpid()}-{_NONCE}-{next(_TOKENS)}"
+
+
+# Set by the command line (entry.main) only: a Python caller of the API (a notebook's
+# kernel) must not become the reaper of every orphan of its other subprocesses.
+REAP_ORPHANS = False
 
 
 def _become_subreaper() -> None:
     """Orphaned descendants become mmode's children, not init's (Linux 3.4 and later)."""
     global _subreaper_set
     with _SUBREAPER:
-        if _subreaper_set or not sys.platform.startswith("linux"):
+        if _subreaper_set or not REAP_ORPHANS or not sys.platform.startswith("linux"):
             return
         _subreaper_set = True
         try:
@@ -348,7 +367,7 @@ def kill_all(grace: float = 0.0) -> None:
         except subprocess.TimeoutExpired:
             pass
     # What the Singulars of this mmode forked, wherever it went (see end_run).
-    sweep(f"MMODE_PARENT={os.getpid()}")
+    sweep(owner_mark())
 
 
 class Terminated(BaseException):

@@ -238,6 +238,7 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
                 raise SingularNotFound(f"cannot start {singular.path}: {e.strerror}") from None
             proc.mmode_token = token
         cancelled = _stop_on(cancel, proc)
+        _end_with_leader(proc)
         timed_out = False
         try:
             out, err = proc.communicate(timeout=max(0.0, start + timeout - time.monotonic()))
@@ -267,6 +268,19 @@ def run_singular(singular: Singular, script: str, *, step: str, timeout: float,
     return Completed(step, argv, proc.returncode, stdout, stderr, seconds, timeout,
                      timed_out=timed_out, whole_run=timed_out and timeout < limit,
                      utf8=out_utf8 and err_utf8)
+
+
+def _end_with_leader(proc: subprocess.Popen) -> None:
+    """When Singular itself exits, end what it left (its group, its mark): a child still
+    holding its stdout kept communicate() waiting to the time limit, and a finished run
+    read as a timeout."""
+    def watch():
+        try:
+            proc.wait()
+        except Exception:  # noqa: BLE001 - the run's own wait says what happened
+            return
+        processes.end_run(proc)
+    threading.Thread(target=watch, daemon=True).start()
 
 
 def _stop_on(cancel: threading.Event | None, proc: subprocess.Popen) -> threading.Event:
