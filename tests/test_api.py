@@ -96,3 +96,10 @@ def test_without_matplotlib_the_page_says_what_to_install():
     assert ("no figures: the pictures need matplotlib, which is not installed here: "
             "pip install matplotlib") in r.stdout
     assert "please report" not in r.stdout
+
+
+def test_an_int_past_the_floats_or_python_digit_groups_are_no_time_limit():
+    from mmode.singular.limits import time_limit
+    for value in (10**400, "1_000"):
+        with pytest.raises(ValueError):
+            time_limit(value, None)

@@ -93,13 +93,22 @@ def check_plot(plot_file) -> None:
 
 
 def write_plot_file(design, plot_file) -> None:
+    import warnings
     from mmode.design.formats import write_plot
-    from mmode.errors import BadOption
+    from mmode.errors import BadOption, MissingDependency
     try:
-        write_plot(design, Path(plot_file))
+        with warnings.catch_warnings():  # matplotlib's, with the spec's characters in them
+            warnings.simplefilter("ignore")
+            write_plot(design, Path(plot_file))
     except OSError as e:
         raise BadOption(f"--plot {plot_file}: cannot write the file "
                         f"({e.strerror or e})") from None
+    except MissingDependency:
+        raise
+    except Exception as e:  # noqa: BLE001 - a drawing bug costs the picture, not the report
+        say(f"--plot {plot_file}: the picture could not be drawn ({type(e).__name__}: "
+            f"{e}); please report this with the design's JSON")
+        return
     say(f"wrote the picture of {design.spec.parameter}'s range to {plot_file}")
 
 

@@ -163,7 +163,8 @@ def design_page(design: dict, context: dict) -> str:
     figure, note = None, None
     try:
         from mmode.report.figures import design_figure
-        figure = svg_data_uri(design_figure(design))
+        with _quiet_matplotlib():
+            figure = svg_data_uri(design_figure(design))
     except ImportError as e:
         note = f"no picture: {_why_no_figures(e)}"
     except Exception as e:  # noqa: BLE001 - MissingDependency, or a drawing bug

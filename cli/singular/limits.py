@@ -20,7 +20,11 @@ def time_limit(value, unlimited):
     if isinstance(value, bool):
         raise ValueError(f"{value!r} is not a number of seconds (nor inf or none)")
     if isinstance(value, (int, float)):
-        seconds = value
+        try:
+            seconds = float(value)  # an int past the floats (10**400) is no number of seconds
+        except OverflowError:
+            raise ValueError(f"{value!r} is not a finite number of seconds >= {SHORTEST} "
+                             "(nor inf or none)") from None
         if seconds == math.inf:
             return unlimited
     else:
@@ -28,6 +32,8 @@ def time_limit(value, unlimited):
         if text.lower() in NO_LIMIT_WORDS:
             return unlimited
         try:
+            if "_" in text:  # Python's 1_000, not a number a person writes
+                raise ValueError
             seconds = float(text)
         except ValueError:
             raise ValueError(f"{value!r} is not a number of seconds (nor inf or none)") from None
