@@ -618,7 +618,16 @@ def test_formulas_in_markdown_are_code_never_emphasis():
     (lambda d: d["singular_points"][0]["intersection_multiplicities"][0].__setitem__(
         "modes", "12"), "singular_points.0.intersection_multiplicities.0.modes"),
     (lambda d: d["singular_points"][0].__setitem__("modes", [True]),
-     "singular_points.0.modes")])
+     "singular_points.0.modes"),
+    (lambda d: d["singular_points"][0].__setitem__("mode_multiplicities", {"99": 2}),
+     "singular_points.0.mode_multiplicities"),
+    (lambda d: d["singular_points"][0].__setitem__("multiplicity", "x"),
+     "singular_points.0.multiplicity"),
+    (lambda d: d["singular_points"][0].__setitem__("orbit", "x"), "singular_points.0"),
+    (lambda d: d["singular_points"][0].__setitem__("sources", [1]), "singular_points.0"),
+    (lambda d: d["modes"][0].__setitem__("dimension", -5), "modes.0"),
+    (lambda d: d["modes"][1].__setitem__("id", d["modes"][0]["id"]),
+     "modes (two with one id)")])
 def test_a_report_naming_what_it_does_not_hold_is_refused(change, key):
     # before: accepted, then a KeyError in a formatter, or 25 s of HTML for a long id
     data = json.loads((GOLDEN_REPORTS / "planes-meeting-in-a-line" / "recorded" /

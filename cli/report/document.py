@@ -122,7 +122,14 @@ def _foreign_shape(data: dict) -> str | None:
     variables = data.get("variables")
     if not texts(variables):
         return "variables"
-    mode_ids = {m.get("id") for m in data.get("modes") or [] if isinstance(m, dict)}
+    modes = data.get("modes") or []
+    mode_ids = {m.get("id") for m in modes if isinstance(m, dict)}
+    for k, mode in enumerate(modes):
+        if not isinstance(mode, dict) or not _count(mode.get("id"), 1) \
+                or not _count(mode.get("dimension"), 0):
+            return f"modes.{k}"
+    if len(mode_ids) != len(modes):
+        return "modes (two with one id)"
     for k, mode in enumerate(data.get("modes") or []):
         if not isinstance(mode, dict) or not texts(mode.get("generators")):
             return f"modes.{k}.generators"
@@ -141,6 +148,15 @@ def _foreign_shape(data: dict) -> str | None:
             return f"singular_points.{k}.id"
         if not _ids(point.get("modes", []), mode_ids):
             return f"singular_points.{k}.modes"
+        if not _count(point.get("orbit"), 1) or not texts(point.get("sources")):
+            return f"singular_points.{k}"
+        if point.get("multiplicity") is not None and not _count(point["multiplicity"], 0):
+            return f"singular_points.{k}.multiplicity"
+        multiplicities = point.get("mode_multiplicities", {})
+        if not isinstance(multiplicities, dict) or not all(
+                str(key).isdigit() and int(key) in mode_ids and
+                (value is None or _count(value, 0)) for key, value in multiplicities.items()):
+            return f"singular_points.{k}.mode_multiplicities"
         for j, im in enumerate(point.get("intersection_multiplicities") or []):
             if not isinstance(im, dict) or not _ids(im.get("modes"), mode_ids) \
                     or len(im["modes"]) != 2:
@@ -149,6 +165,11 @@ def _foreign_shape(data: dict) -> str | None:
 
 
 _POINT_ID = re.compile(r"q[0-9]{1,6}(\.[0-9]{1,6})?")
+
+
+def _count(value, least: int) -> bool:
+    """An int (not a bool) of at least ``least``."""
+    return type(value) is int and value >= least
 
 
 def _ids(value, known: set) -> bool:
