@@ -227,8 +227,9 @@ def test_signals_at_random_moments_end_mmode_at_once_and_leave_nothing(spec):
     assert not late, f"{summary}; ended late: {late}"
     left = [(run, pids) for run, (_, _, pids) in zip(plan, results) if pids]
     assert not left, f"{summary}; processes left behind: {left}"
-    # the moments drawn reach both sides of the report
-    assert any(o.startswith("0,") for o in counts), summary
+    # the moments drawn reach both sides of the report (after it: exit 0, or the
+    # signal's default action once the report was whole)
+    assert any(o.startswith("0,") or "after the report" in o for o in counts), summary
     assert any(not o.startswith("0,") for o in counts), summary
 
 

@@ -45,7 +45,10 @@ def read_pair(v, key: str, i: int, j: int, mode_dims: dict, nvars: int,
         else:
             result.method = (f"minimal reduction of the diagonal ideal ({why}; reduction "
                              f"verified, delta^{r + 1} = J*delta^{r}); e(delta) = length(O/J)")
-        result.minimal_reduction = [s.strip() for s in v[f"{key}.minimal_reduction"].split(",")]
+        # The reduction J itself is not reported: a random choice (verified) in the
+        # formulation's own variables, so it differs with which of the equivalent
+        # formulations answered (scheduling); the run's kept output holds it.
+        result.minimal_reduction = None
         if r <= 1:
             d = mode_dims[i] + mode_dims[j] - 2 * codim
             result.hilbert_samuel_polynomial = _hilbert_samuel(value, value - length, d)
