@@ -87,7 +87,9 @@ def _outcome(name, returncode, out, err):
         assert _complete_report(out) and err == "", (out[-300:], err)
         return "0, finished first"
     if returncode == 128 + number:
-        assert err.splitlines() == [MESSAGES[name]], err
+        # a Ctrl-C landing in click's own code (before mmode's boundary or after it)
+        # gets click's blank line first, which closes a terminal's ^C echo
+        assert [line for line in err.splitlines() if line] == [MESSAGES[name]], err
         return f"{128 + number}, stopped" + (" after the report" if out else "")
     # Killed by the signal itself, which a shell reports as 128 + N too: before mmode
     # installs its handlers or after its exit status is decided (the report written).
