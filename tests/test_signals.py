@@ -211,7 +211,9 @@ def test_signals_at_random_moments_end_mmode_at_once_and_leave_nothing(spec):
     runs at once beside one `yes` per core: every run ends within ENDS_WITHIN seconds
     of the signal, with a documented status and message, no broken report, and none of
     its processes alive."""
-    seed = int(os.environ.get("MMODE_SIGNAL_SEED", time.time_ns() % 10**6))
+    # a fixed plan by default, so that a CI run can be replayed; MMODE_SIGNAL_SEED draws
+    # another (the campaigns of the notes drew many)
+    seed = int(os.environ.get("MMODE_SIGNAL_SEED", "20161"))
     rng = random.Random(seed)
     with _Load():
         window = 1.2 * _unsignalled_seconds(spec)
