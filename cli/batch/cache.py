@@ -120,7 +120,7 @@ def read_entry(path: Path, key: str, secret: bytes) -> dict | None:
             raise EntryIgnored("not a regular file")
         if info.st_size > MAX_ENTRY_BYTES:
             raise EntryIgnored(f"larger than {MAX_ENTRY_BYTES >> 20} MiB")
-        raw = _read_at_most(fd, MAX_ENTRY_BYTES + 1)
+        raw = read_at_most(fd, MAX_ENTRY_BYTES + 1)
     except OSError as e:
         raise EntryIgnored(f"cannot read it: {e.strerror or e}") from None
     finally:
@@ -135,7 +135,8 @@ def read_entry(path: Path, key: str, secret: bytes) -> dict | None:
     return parse_report(body)
 
 
-def _read_at_most(fd: int, size: int) -> bytes:
+def read_at_most(fd: int, size: int) -> bytes:
+    """At most ``size`` bytes from ``fd`` (a file mmode reads back is untrusted)."""
     chunks, left = [], size
     while left > 0:
         chunk = os.read(fd, min(left, 1 << 20))

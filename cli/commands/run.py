@@ -12,7 +12,7 @@ from pathlib import Path
 
 import click
 
-from mmode.errors import (EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK, EXIT_SINGULAR, BadOption,
+from mmode.errors import (EXIT_INTERNAL, EXIT_OK, EXIT_SINGULAR, BadOption,
                      MmodeError, SingularNotFound, SpecError)
 
 MAX_REPORT_BYTES = 64 << 20
@@ -72,14 +72,8 @@ def _read_regular_file(path: Path, limit: int, name: str) -> bytes:
         if not stat.S_ISREG(os.fstat(fd).st_mode):
             raise BadOption(f"{name}: not a regular file (a report is one)")
         os.set_blocking(fd, True)
-        chunks, left = [], limit
-        while left > 0:
-            chunk = os.read(fd, min(left, 1 << 20))
-            if not chunk:
-                break
-            chunks.append(chunk)
-            left -= len(chunk)
-        return b"".join(chunks)
+        from mmode.batch.cache import read_at_most
+        return read_at_most(fd, limit)
     finally:
         os.close(fd)
 
